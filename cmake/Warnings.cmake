@@ -1,0 +1,10 @@
+# One place for the warning set; every dynalist target links dynalist_warnings.
+add_library(dynalist_warnings INTERFACE)
+target_compile_options(dynalist_warnings INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+  $<$<BOOL:${DYNALIST_WERROR}>:-Werror>)
+
+if(DYNALIST_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()

@@ -1,0 +1,12 @@
+# Modules, dependencies one way:
+# diag -> card -> namelist -> deck -> numeric -> {tape, listing, json} -> hunt -> cli
+add_subdirectory(diag)
+add_subdirectory(card)
+add_subdirectory(namelist)
+add_subdirectory(deck)
+add_subdirectory(numeric)
+add_subdirectory(tape)
+add_subdirectory(listing)
+add_subdirectory(json)
+add_subdirectory(hunt)
+add_subdirectory(cli)

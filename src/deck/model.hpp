@@ -1,0 +1,122 @@
+// The typed model of one DYNALIST job, independent of how it was read (card deck or
+// JSON). The deck builder fills it from the NAMELIST AST; the JSON reader from a model
+// file; the segments run it.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <unordered_map>
+#include <variant>
+#include <vector>
+
+#include "deck/matrix.hpp"
+#include "diag/diagnostic.hpp"
+
+namespace dynalist::deck {
+
+using diag::SourceRef;
+
+// ---- the job deck (control cards ahead of the first 7/8/9) -------------------------
+
+struct ControlCard {
+  int card = 0;      // card number in the deck file
+  std::string text;  // as punched, trailing blanks trimmed
+};
+
+// JOB,CM250000,T300,P2.  CM and T are octal on the card; stored here converted.
+struct JobCard {
+  std::string name;                    // "JOB"
+  std::optional<long long> cm_words;   // field length in words (card: octal)
+  std::optional<long long> time_limit_seconds;  // CPU seconds (card: octal)
+  std::optional<int> priority;
+  int card = 0;
+};
+
+struct JobDeck {
+  std::vector<ControlCard> control_cards;  // every control card, in order, job card included
+  std::optional<JobCard> job;
+  bool had_separators = false;   // the deck had 7/8/9 (or was pure DYNALIST input if false)
+  bool had_end_of_information = false;  // a 6/7/8/9 was punched (else it was implied)
+};
+
+// ---- where each value came from -------------------------------------------------------
+
+// Source positions of assigned elements, so that errors found later (at run time, against
+// the tape) can still name the card and column of the value. Keyed by variable and 1-based
+// subscripts (j = 1 for vectors, i = j = 1 for scalars).
+class Origins {
+ public:
+  void set(const std::string& name, int i, int j, SourceRef where);
+  // The element's origin, or the variable's first assignment, or an empty ref.
+  SourceRef of(const std::string& name, int i = 1, int j = 1) const;
+  bool has(const std::string& name, int i = 1, int j = 1) const;
+
+ private:
+  struct Key {
+    std::string name;
+    int i, j;
+    bool operator==(const Key&) const = default;
+  };
+  struct KeyHash {
+    std::size_t operator()(const Key& k) const noexcept;
+  };
+  std::unordered_map<Key, SourceRef, KeyHash> elements_;
+  std::unordered_map<std::string, SourceRef> first_;
+};
+
+// ---- the steps -------------------------------------------------------------------------
+
+// $COMPO: one component for segment 1. Matrices are NJ x NJ after ISYMC/ISYMK mirroring;
+// phi is NJ x (NCON+NRIGS+NFREE). ncorcn holds NFREE 1-based coordinate numbers.
+struct Component {
+  double comnam = 0.0;
+  int nj = 0;
+  int ifout = 0;
+  int ncon = 0;
+  int nrigs = 0;
+  int nfree = 0;
+  int isymc = 1;
+  int isymk = 1;
+  Matrix amass, damp, stiff, phi;
+  std::vector<int> ncorcn;
+};
+
+struct Segment1 {  // $START NTYPE=1  + $COMPO
+  int newtap = 0;  // 0: new component data file; otherwise append
+  Component component;
+};
+
+struct Segment2 {  // $START NTYPE=2  + $EDITT
+  std::vector<int> nmode2;              // one per component on the file
+  std::vector<std::vector<int>> modes;  // modes[i]: the NMODE2(i) 1-based modes kept of component i
+};
+
+struct Segment3 {  // $START NTYPE=3  + $SYN
+  int ifout = 0;
+  int ncomp = 0;
+  int nrowg = 0;
+  std::vector<double> prenam;  // NCOMP component names
+  Matrix g;                    // NROWG x (sum of the instances' NJ)
+  std::vector<int> iarang;     // 1-based, a permutation of 1..cols(g)
+};
+
+struct Stop {};  // $START NTYPE=4
+
+struct Step {
+  std::variant<Segment1, Segment2, Segment3, Stop> body;
+  int ntype() const { return static_cast<int>(body.index()) + 1; }
+  std::vector<int> cards;  // the card numbers this step was read from
+  SourceRef where;         // its $START
+  Origins origins;         // every assigned value's position
+};
+
+// A whole job.
+struct Run {
+  std::string source_file;  // deck or JSON file it was read from
+  JobDeck job;
+  std::string title;        // the title card, columns 2-80, trailing blanks trimmed
+  int title_card = 0;
+  std::vector<Step> steps;
+};
+
+}  // namespace dynalist::deck

@@ -1,0 +1,1 @@
+dynalist_module(hunt dynalist_json Threads::Threads)

@@ -1,0 +1,1 @@
+dynalist_module(json dynalist_numeric nlohmann_json::nlohmann_json)

@@ -1,0 +1,1 @@
+dynalist_module(namelist dynalist_card Boost::headers)
