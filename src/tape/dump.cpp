@@ -63,7 +63,7 @@ std::string json_complex_matrix(const numeric::ComplexMatrix& m, const std::stri
 std::string dump_listing(const Tape& tape) {
   std::string out;
   out += "1DYNALIST TAPE DUMP\n";
-  out += printf_string("0THE TAPE IS A %s, FORMAT VERSION%3u\n", kind_title(tape.kind),
+  out += printf_string("0KIND OF TAPE: %s, FORMAT VERSION%3u\n", kind_title(tape.kind),
                        static_cast<unsigned>(kFormatVersion));
   out += printf_string(" THE NUMBER OF COMPONENTS ON THE TAPE =%5zu\n", tape.components.size());
   for (const auto& c : tape.components) {

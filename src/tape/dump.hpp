@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "tape/tape.hpp"
+#include "tape/tape_file.hpp"
 
 namespace dynalist::tape {
 

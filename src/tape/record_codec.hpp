@@ -9,7 +9,7 @@
 #include <string_view>
 
 #include "numeric/component_data.hpp"
-#include "tape/tape.hpp"
+#include "tape/tape_file.hpp"
 
 namespace dynalist::tape::detail {
 

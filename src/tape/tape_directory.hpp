@@ -9,7 +9,7 @@
 #include <filesystem>
 #include <optional>
 
-#include "tape/tape.hpp"
+#include "tape/tape_file.hpp"
 
 namespace dynalist::tape {
 

@@ -1,6 +1,8 @@
 // One tape file: reading it back with every check (framing, CRC, magic, version, counts),
 // and writing it with every POSIX call checked, because a full disk or a file-size limit
 // must stop the job with a message instead of leaving a short tape behind.
+#include "tape/tape_file.hpp"
+
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -13,7 +15,6 @@
 #include "tape/crc32.hpp"
 #include "tape/little_endian.hpp"
 #include "tape/record_codec.hpp"
-#include "tape/tape.hpp"
 
 namespace dynalist::tape {
 

@@ -29,7 +29,7 @@ TEST(TapeDump, ListingShowsHeaderComponentAndModes) {
   const std::string out = dump_listing(two_axle_like());
   EXPECT_EQ(out,
             "1DYNALIST TAPE DUMP\n"
-            "0THE TAPE IS A EDITED COMPONENT DATA FILE, FORMAT VERSION  1\n"
+            "0KIND OF TAPE: EDITED COMPONENT DATA FILE, FORMAT VERSION  1\n"
             " THE NUMBER OF COMPONENTS ON THE TAPE =    1\n"
             "0COMPONENT   1.00\n"
             " NJ =    2   NCON =    1   NRIGS =    0   NFREE =    1\n"

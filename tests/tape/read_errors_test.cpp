@@ -2,7 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "tape/crc32.hpp"
-#include "tape/tape.hpp"
+#include "tape/tape_file.hpp"
 #include "tape_test_support.hpp"
 
 namespace dynalist::tape {

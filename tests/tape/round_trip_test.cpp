@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "tape/tape.hpp"
+#include "tape/tape_file.hpp"
 #include "tape_test_support.hpp"
 
 namespace dynalist::tape {

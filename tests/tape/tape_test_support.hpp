@@ -12,7 +12,7 @@
 #include <string>
 
 #include "numeric/component_data.hpp"
-#include "tape/tape.hpp"
+#include "tape/tape_file.hpp"
 
 namespace dynalist::tape::testing {
 
