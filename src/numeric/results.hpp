@@ -28,7 +28,7 @@ struct SynthesisResult {
   std::vector<double> instance_names;  // PRENAM
   std::vector<int> instance_nj;
   // Intermediate output for IFOUT=1.
-  deck::Matrix a_real, b_real;   // filled when real_form
+  deck::Matrix a_real, b_real;         // filled when real_form
   ComplexMatrix a_complex, b_complex;  // filled otherwise
   double g_dependent_condition = 0.0;  // 1-norm condition estimate of G_d
 };

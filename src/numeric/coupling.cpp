@@ -1,0 +1,240 @@
+#include "numeric/coupling.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <string>
+
+namespace dynalist::numeric {
+
+namespace {
+
+long long name_key(double name) {
+  return std::llround(name * 100.0);
+}
+
+std::string f62(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2f", v);
+  return buf;
+}
+
+std::string available_names(const std::vector<ComponentData>& file) {
+  std::string out;
+  for (const auto& c : file) out += (out.empty() ? "" : ", ") + f62(c.name);
+  return out.empty() ? std::string("none") : out;
+}
+
+void find_instances(Coupling& cp, const std::vector<ComponentData>& file, const deck::Segment3& s,
+                    const deck::Origins& origins, diag::Sink& sink) {
+  if (s.ncomp != static_cast<int>(s.prenam.size())) {
+    sink.error(origins.of("NCOMP"), "NCOMP = " + std::to_string(s.ncomp) + " but PRENAM has " +
+                                        std::to_string(s.prenam.size()) + " name(s)");
+  }
+  for (std::size_t k = 0; k < s.prenam.size(); ++k) {
+    const ComponentData* found = nullptr;
+    for (const auto& c : file) {
+      if (name_key(c.name) == name_key(s.prenam[k])) {
+        found = &c;
+        break;
+      }
+    }
+    if (!found) {
+      sink.error(origins.of("PRENAM", static_cast<int>(k) + 1),
+                 "PRENAM(" + std::to_string(k + 1) + ") = " + f62(s.prenam[k]) +
+                     ": no such component on the component data file (it has " +
+                     available_names(file) + ")");
+      continue;
+    }
+    Instance inst;
+    inst.data = found;
+    inst.spatial_offset = cp.spatial_total;
+    inst.ordered_offset = cp.ordered_total;
+    inst.ordered = found->ncon + found->nrigs + found->nfree;
+    inst.nonfree = found->ncon + found->nrigs;
+    cp.spatial_total += found->nj;
+    cp.ordered_total += inst.ordered;
+    cp.instances.push_back(inst);
+  }
+  sink.throw_if_errors();
+}
+
+void check_shapes(const Coupling& cp, const deck::Segment3& s, const deck::Origins& origins,
+                  diag::Sink& sink) {
+  if (s.g.rows != s.nrowg) {
+    sink.error(origins.of("NROWG"), "NROWG = " + std::to_string(s.nrowg) + " but G has " +
+                                        std::to_string(s.g.rows) + " row(s)");
+  }
+  if (s.g.cols != cp.spatial_total) {
+    sink.error(origins.of("G"),
+               "G has " + std::to_string(s.g.cols) + " column(s); the instances have " +
+                   std::to_string(cp.spatial_total) + " spatial coordinates (sum of NJ)");
+  }
+  int nonfree_total = 0;
+  for (const auto& inst : cp.instances) nonfree_total += inst.nonfree;
+  if (s.nrowg < 0 || s.nrowg > nonfree_total) {
+    sink.error(origins.of("NROWG"), "NROWG = " + std::to_string(s.nrowg) +
+                                        " must be between 0 and the number of non-free "
+                                        "coordinates of the instances (" +
+                                        std::to_string(nonfree_total) + ")");
+  }
+  sink.throw_if_errors();
+}
+
+void read_iarang(Coupling& cp, const deck::Segment3& s, const deck::Origins& origins,
+                 diag::Sink& sink) {
+  const int n = cp.ordered_total;
+  if (static_cast<int>(s.iarang.size()) != n) {
+    sink.error(origins.of("IARANG"), "IARANG has " + std::to_string(s.iarang.size()) +
+                                         " value(s); the instances have " + std::to_string(n) +
+                                         " ordered coordinates");
+    sink.throw_if_errors();
+  }
+  cp.position_in_b.assign(static_cast<std::size_t>(n), -1);
+  cp.a_of_b.assign(static_cast<std::size_t>(n), -1);
+  for (int j = 0; j < n; ++j) {
+    const int b = s.iarang[static_cast<std::size_t>(j)];
+    const std::string what = "IARANG(" + std::to_string(j + 1) + ") = " + std::to_string(b);
+    if (b < 1 || b > n) {
+      sink.error(origins.of("IARANG", j + 1), what + " is outside 1.." + std::to_string(n));
+    } else if (cp.a_of_b[static_cast<std::size_t>(b - 1)] >= 0) {
+      sink.error(origins.of("IARANG", j + 1),
+                 what + " repeats IARANG(" +
+                     std::to_string(cp.a_of_b[static_cast<std::size_t>(b - 1)] + 1) +
+                     "): IARANG must be a permutation");
+    } else {
+      cp.a_of_b[static_cast<std::size_t>(b - 1)] = j;
+      cp.position_in_b[static_cast<std::size_t>(j)] = b - 1;
+    }
+  }
+  sink.throw_if_errors();
+}
+
+MatrixXd ordered_g(const Coupling& cp, const deck::Segment3& s) {
+  const auto g = view(s.g);
+  MatrixXd go(s.nrowg, cp.ordered_total);
+  for (const auto& inst : cp.instances) {
+    go.middleCols(inst.ordered_offset, inst.ordered) =
+        g.middleCols(inst.spatial_offset, inst.data->nj) * view(inst.data->phi);
+  }
+  return go;
+}
+
+// G must not touch a free coordinate: report the G element that does.
+void check_free_columns(const Coupling& cp, const deck::Segment3& s, const MatrixXd& go,
+                        const deck::Origins& origins, diag::Sink& sink) {
+  const auto g = view(s.g);
+  for (std::size_t k = 0; k < cp.instances.size(); ++k) {
+    const Instance& inst = cp.instances[k];
+    const auto phi = view(inst.data->phi);
+    for (int f = inst.nonfree; f < inst.ordered; ++f) {
+      const int a = inst.ordered_offset + f;
+      for (int r = 0; r < s.nrowg; ++r) {
+        const double scale =
+            g.row(r).middleCols(inst.spatial_offset, inst.data->nj).cwiseAbs().maxCoeff() *
+            phi.col(f).cwiseAbs().maxCoeff();
+        if (std::abs(go(r, a)) <= 1e-12 * scale) continue;
+        int column = inst.spatial_offset;  // the spatial G column responsible
+        for (int j = 0; j < inst.data->nj; ++j) {
+          if (g(r, inst.spatial_offset + j) != 0.0 && phi(j, f) != 0.0) {
+            column = inst.spatial_offset + j;
+            break;
+          }
+        }
+        sink.error(origins.of("G", r + 1, column + 1),
+                   "G(" + std::to_string(r + 1) + "," + std::to_string(column + 1) +
+                       ") involves free coordinate " + std::to_string(f - inst.nonfree + 1) +
+                       " of instance " + std::to_string(k + 1) + " (PRENAM " +
+                       f62(inst.data->name) +
+                       "): constraints may act only on constraint and rigid-body coordinates");
+        break;
+      }
+    }
+  }
+  sink.throw_if_errors();
+}
+
+void eliminate(Coupling& cp, const MatrixXd& go, const deck::Origins& origins, diag::Sink& sink) {
+  const int n = cp.ordered_total, nd = cp.nrowg;
+  MatrixXd gb(nd, n);
+  for (int a = 0; a < n; ++a) gb.col(cp.position_in_b[static_cast<std::size_t>(a)]) = go.col(a);
+  const MatrixXd gd = gb.leftCols(nd);
+  if (nd == 0) {
+    cp.elimination = MatrixXd::Zero(0, n);
+    cp.g_dependent_condition = 1.0;
+    return;
+  }
+  Eigen::FullPivLU<MatrixXd> lu(gd);
+  const double rcond = lu.rcond();
+  cp.g_dependent_condition = rcond > 0.0 ? 1.0 / rcond : std::numeric_limits<double>::infinity();
+  if (lu.rank() < nd || !(rcond > 1e-14)) {
+    // The column FullPivLU pivots last is the most dependent one.
+    const int p = static_cast<int>(lu.permutationQ().indices()(nd - 1));
+    const int a = cp.a_of_b[static_cast<std::size_t>(p)];
+    char cond[32];
+    std::snprintf(cond, sizeof cond, "%.3E", cp.g_dependent_condition);
+    sink.error(origins.of("IARANG", a + 1),
+               "the dependent block G_d (the first NROWG = " + std::to_string(nd) +
+                   " columns after IARANG) is singular, condition number " + cond +
+                   "; its column " + std::to_string(p + 1) + " (IARANG(" + std::to_string(a + 1) +
+                   ") = " + std::to_string(p + 1) + ") depends on the others");
+    sink.throw_if_errors();
+  }
+  cp.elimination = -lu.solve(gb.rightCols(n - nd));
+}
+
+}  // namespace
+
+MatrixXd Coupling::nonfree_map(const Instance& inst) const {
+  const auto ni = static_cast<Eigen::Index>(independent_nonfree.size());
+  MatrixXd e = MatrixXd::Zero(inst.nonfree, ni);
+  for (int i = 0; i < inst.nonfree; ++i) {
+    const int b = position_in_b[static_cast<std::size_t>(inst.ordered_offset + i)];
+    for (Eigen::Index c = 0; c < ni; ++c) {
+      const int bc = independent_nonfree[static_cast<std::size_t>(c)];
+      if (b < nrowg) {
+        e(i, c) = elimination(b, bc - nrowg);
+      } else if (b == bc) {
+        e(i, c) = 1.0;
+      }
+    }
+  }
+  return e;
+}
+
+MatrixXd Coupling::full_map() const {
+  const int ni = ordered_total - nrowg;
+  MatrixXd l = MatrixXd::Zero(ordered_total, ni);
+  for (int a = 0; a < ordered_total; ++a) {
+    const int b = position_in_b[static_cast<std::size_t>(a)];
+    if (b < nrowg) {
+      l.row(a) = elimination.row(b);
+    } else {
+      l(a, b - nrowg) = 1.0;
+    }
+  }
+  return l;
+}
+
+Coupling couple(const std::vector<ComponentData>& file, const deck::Segment3& s,
+                const deck::Origins& origins, diag::Sink& sink) {
+  Coupling cp;
+  cp.nrowg = s.nrowg;
+  find_instances(cp, file, s, origins, sink);
+  check_shapes(cp, s, origins, sink);
+  read_iarang(cp, s, origins, sink);
+  const MatrixXd go = ordered_g(cp, s);
+  check_free_columns(cp, s, go, origins, sink);
+  eliminate(cp, go, origins, sink);
+  for (int b = cp.nrowg; b < cp.ordered_total; ++b) {
+    const int a = cp.a_of_b[static_cast<std::size_t>(b)];
+    for (const auto& inst : cp.instances) {
+      if (a >= inst.ordered_offset && a < inst.ordered_offset + inst.nonfree) {
+        cp.independent_nonfree.push_back(b);
+      }
+    }
+  }
+  return cp;
+}
+
+}  // namespace dynalist::numeric

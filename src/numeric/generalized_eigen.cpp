@@ -1,0 +1,236 @@
+// The dggev / zggev wrappers. LAPACK is called through its Fortran ABI (trailing hidden
+// string lengths included, as gfortran expects).
+#include "numeric/generalized_eigen.hpp"
+
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <stdexcept>
+
+extern "C" {
+void dggev_(const char* jobvl, const char* jobvr, const int* n, double* a, const int* lda,
+            double* b, const int* ldb, double* alphar, double* alphai, double* beta, double* vl,
+            const int* ldvl, double* vr, const int* ldvr, double* work, const int* lwork, int* info,
+            std::size_t jobvl_len, std::size_t jobvr_len);
+void zggev_(const char* jobvl, const char* jobvr, const int* n, std::complex<double>* a,
+            const int* lda, std::complex<double>* b, const int* ldb, std::complex<double>* alpha,
+            std::complex<double>* beta, std::complex<double>* vl, const int* ldvl,
+            std::complex<double>* vr, const int* ldvr, std::complex<double>* work, const int* lwork,
+            double* rwork, int* info, std::size_t jobvl_len, std::size_t jobvr_len);
+}
+
+namespace dynalist::numeric {
+
+const char* to_string(EigenStatus s) {
+  switch (s) {
+    case EigenStatus::not_computed:
+      return "not computed";
+    case EigenStatus::ok:
+      return "ok";
+    case EigenStatus::not_converged:
+      return "QZ iteration did not converge";
+    case EigenStatus::failed:
+      return "LAPACK failure";
+  }
+  return "unknown";
+}
+
+double default_infinite_tolerance(int n) {
+  return 64.0 * std::max(n, 1) * std::numeric_limits<double>::epsilon();
+}
+
+namespace {
+
+void check_pencil(Eigen::Index ar, Eigen::Index ac, Eigen::Index br, Eigen::Index bc) {
+  if (ar != ac || br != bc || ar != br) {
+    throw std::invalid_argument("generalized eigensolver: A and B must be square, same order");
+  }
+  if (ar > std::numeric_limits<int>::max() / 8) {
+    throw std::invalid_argument("generalized eigensolver: matrix too large for LAPACK");
+  }
+}
+
+EigenStatus status_of(int info, int n) {
+  if (info == 0) return EigenStatus::ok;
+  if (info < 0) throw std::logic_error("ggev: illegal argument " + std::to_string(-info));
+  return info <= n ? EigenStatus::not_converged : EigenStatus::failed;
+}
+
+// Flags alpha/beta as infinite relative to the pencil's size (see the header).
+bool is_infinite(double abs_alpha, double abs_beta, double norm_a, double norm_b, double tol) {
+  if (abs_beta == 0.0) return true;
+  const double a = norm_a > 0.0 ? abs_alpha / norm_a : abs_alpha;
+  const double b = norm_b > 0.0 ? abs_beta / norm_b : abs_beta;
+  return b <= tol * a;
+}
+
+}  // namespace
+
+// ---- real ---------------------------------------------------------------------------
+
+EigenStatus RealGeneralizedEigenSolver::compute(const MatrixXd& a, const MatrixXd& b,
+                                                bool vectors) {
+  check_pencil(a.rows(), a.cols(), b.rows(), b.cols());
+  n_ = static_cast<int>(a.rows());
+  const double norm_a = a.norm(), norm_b = b.norm();
+  a_ = a;
+  b_ = b;
+  alphar_.resize(n_);
+  alphai_.resize(n_);
+  beta_.resize(n_);
+  vr_.resize(vectors ? n_ : 1, vectors ? n_ : 1);
+  const char jobvl = 'N', jobvr = vectors ? 'V' : 'N';
+  const int ld = std::max(n_, 1), ldvl = 1, ldvr = vectors ? ld : 1;
+  int info = 0;
+  if (lwork_n_ != n_ || vectors != have_vectors_) {  // workspace query, once per order
+    double query = 0.0;
+    const int minus_one = -1;
+    double dummy = 0.0;
+    dggev_(&jobvl, &jobvr, &n_, a_.data(), &ld, b_.data(), &ld, alphar_.data(), alphai_.data(),
+           beta_.data(), &dummy, &ldvl, vr_.data(), &ldvr, &query, &minus_one, &info, 1, 1);
+    lwork_ = std::max(static_cast<int>(query), std::max(1, 8 * n_));
+    work_.resize(static_cast<std::size_t>(lwork_));
+    lwork_n_ = n_;
+  }
+  have_vectors_ = vectors;
+  double dummy = 0.0;
+  dggev_(&jobvl, &jobvr, &n_, a_.data(), &ld, b_.data(), &ld, alphar_.data(), alphai_.data(),
+         beta_.data(), &dummy, &ldvl, vr_.data(), &ldvr, work_.data(), &lwork_, &info, 1, 1);
+  status_ = status_of(info, n_);
+  const double tol = tolerance_ >= 0.0 ? tolerance_ : default_infinite_tolerance(n_);
+  eigenvalues_.resize(n_);
+  infinite_.assign(static_cast<std::size_t>(n_), false);
+  for (int j = 0; j < n_; ++j) {
+    const double abs_alpha = std::hypot(alphar_(j), alphai_(j));
+    const bool inf = is_infinite(abs_alpha, std::abs(beta_(j)), norm_a, norm_b, tol);
+    infinite_[static_cast<std::size_t>(j)] = inf;
+    eigenvalues_(j) = inf ? cdouble(std::numeric_limits<double>::infinity(), 0.0)
+                          : cdouble(alphar_(j) / beta_(j), alphai_(j) / beta_(j));
+  }
+  // dhgeqz may scale the two members of a complex pair by different betas: make the
+  // second member the exact conjugate of the first, flagged alike.
+  for (int j = 0; j + 1 < n_; ++j) {
+    if (alphai_(j) > 0.0) {
+      eigenvalues_(j + 1) = std::conj(eigenvalues_(j));
+      infinite_[static_cast<std::size_t>(j + 1)] = infinite_[static_cast<std::size_t>(j)];
+      ++j;
+    }
+  }
+  return status_;
+}
+
+void RealGeneralizedEigenSolver::check_computed() const {
+  if (status_ == EigenStatus::not_computed) throw std::logic_error("eigensolver: not computed");
+}
+
+const VectorXcd& RealGeneralizedEigenSolver::eigenvalues() const {
+  check_computed();
+  return eigenvalues_;
+}
+
+const std::vector<bool>& RealGeneralizedEigenSolver::infinite() const {
+  check_computed();
+  return infinite_;
+}
+
+int RealGeneralizedEigenSolver::infinite_count() const {
+  check_computed();
+  int count = 0;
+  for (bool b : infinite_) count += b ? 1 : 0;
+  return count;
+}
+
+bool RealGeneralizedEigenSolver::pair_start(int j) const {
+  check_computed();
+  return alphai_(j) > 0.0 && j + 1 < n_;
+}
+
+MatrixXcd RealGeneralizedEigenSolver::eigenvectors() const {
+  check_computed();
+  if (!have_vectors_) throw std::logic_error("eigensolver: eigenvectors were not requested");
+  MatrixXcd v(n_, n_);
+  for (int j = 0; j < n_; ++j) {
+    if (pair_start(j)) {
+      for (int i = 0; i < n_; ++i) {
+        v(i, j) = cdouble(vr_(i, j), vr_(i, j + 1));
+        v(i, j + 1) = cdouble(vr_(i, j), -vr_(i, j + 1));
+      }
+      ++j;
+    } else {
+      v.col(j) = vr_.col(j).cast<cdouble>();
+    }
+  }
+  return v;
+}
+
+// ---- complex ------------------------------------------------------------------------
+
+EigenStatus ComplexGeneralizedEigenSolver::compute(const MatrixXcd& a, const MatrixXcd& b,
+                                                   bool vectors) {
+  check_pencil(a.rows(), a.cols(), b.rows(), b.cols());
+  n_ = static_cast<int>(a.rows());
+  const double norm_a = a.norm(), norm_b = b.norm();
+  a_ = a;
+  b_ = b;
+  alpha_.resize(n_);
+  beta_.resize(n_);
+  vr_.resize(vectors ? n_ : 1, vectors ? n_ : 1);
+  rwork_.resize(static_cast<std::size_t>(std::max(1, 8 * n_)));
+  const char jobvl = 'N', jobvr = vectors ? 'V' : 'N';
+  const int ld = std::max(n_, 1), ldvl = 1, ldvr = vectors ? ld : 1;
+  int info = 0;
+  if (lwork_n_ != n_ || vectors != have_vectors_) {
+    cdouble query = 0.0;
+    const int minus_one = -1;
+    cdouble dummy = 0.0;
+    zggev_(&jobvl, &jobvr, &n_, a_.data(), &ld, b_.data(), &ld, alpha_.data(), beta_.data(), &dummy,
+           &ldvl, vr_.data(), &ldvr, &query, &minus_one, rwork_.data(), &info, 1, 1);
+    lwork_ = std::max(static_cast<int>(query.real()), std::max(1, 2 * n_));
+    work_.resize(static_cast<std::size_t>(lwork_));
+    lwork_n_ = n_;
+  }
+  have_vectors_ = vectors;
+  cdouble dummy = 0.0;
+  zggev_(&jobvl, &jobvr, &n_, a_.data(), &ld, b_.data(), &ld, alpha_.data(), beta_.data(), &dummy,
+         &ldvl, vr_.data(), &ldvr, work_.data(), &lwork_, rwork_.data(), &info, 1, 1);
+  status_ = status_of(info, n_);
+  const double tol = tolerance_ >= 0.0 ? tolerance_ : default_infinite_tolerance(n_);
+  eigenvalues_.resize(n_);
+  infinite_.assign(static_cast<std::size_t>(n_), false);
+  for (int j = 0; j < n_; ++j) {
+    const bool inf = is_infinite(std::abs(alpha_(j)), std::abs(beta_(j)), norm_a, norm_b, tol);
+    infinite_[static_cast<std::size_t>(j)] = inf;
+    eigenvalues_(j) =
+        inf ? cdouble(std::numeric_limits<double>::infinity(), 0.0) : alpha_(j) / beta_(j);
+  }
+  return status_;
+}
+
+void ComplexGeneralizedEigenSolver::check_computed() const {
+  if (status_ == EigenStatus::not_computed) throw std::logic_error("eigensolver: not computed");
+}
+
+const VectorXcd& ComplexGeneralizedEigenSolver::eigenvalues() const {
+  check_computed();
+  return eigenvalues_;
+}
+
+const std::vector<bool>& ComplexGeneralizedEigenSolver::infinite() const {
+  check_computed();
+  return infinite_;
+}
+
+int ComplexGeneralizedEigenSolver::infinite_count() const {
+  check_computed();
+  int count = 0;
+  for (bool b : infinite_) count += b ? 1 : 0;
+  return count;
+}
+
+const MatrixXcd& ComplexGeneralizedEigenSolver::eigenvectors() const {
+  check_computed();
+  if (!have_vectors_) throw std::logic_error("eigensolver: eigenvectors were not requested");
+  return vr_;
+}
+
+}  // namespace dynalist::numeric

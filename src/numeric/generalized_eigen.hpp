@@ -1,0 +1,98 @@
+// Device: dense generalized eigensolvers on LAPACK's QZ (dggev / zggev), in the style of
+// Spectra's solver classes: compute() returns a status, accessors give the results.
+//
+// They solve the LAPACK problem  A x = lambda B x  (lambda = alpha / beta). DYNALIST's
+// pencil is (lambda A + B) z = 0; state_form.hpp turns one into the other.
+// Only right eigenvectors are computed (jobvl = 'N'). The workspace size is queried once
+// per matrix order and reused, so repeated solves of one size (speed sweeps) do not
+// allocate. Misuse (non-square, mismatched sizes, results before compute) throws
+// std::invalid_argument / std::logic_error; numerical failure is a status.
+#pragma once
+
+#include <complex>
+#include <vector>
+
+#include "numeric/eigen_bridge.hpp"
+
+namespace dynalist::numeric {
+
+enum class EigenStatus {
+  not_computed,   // compute() not called yet
+  ok,             // converged
+  not_converged,  // QZ failed to converge (LAPACK info in 1..n)
+  failed,         // another LAPACK failure (info > n)
+};
+
+const char* to_string(EigenStatus s);
+
+// An eigenvalue alpha/beta is "infinite" when |beta| / ||B|| <= tolerance * |alpha| / ||A||
+// (norms are Frobenius norms of the input): beta is then at rounding level relative to the
+// size of the pencil. Default tolerance: 64 * n * machine epsilon.
+double default_infinite_tolerance(int n);
+
+class RealGeneralizedEigenSolver {
+ public:
+  // Solves A x = lambda B x. a and b are copied (LAPACK overwrites its input).
+  EigenStatus compute(const MatrixXd& a, const MatrixXd& b, bool vectors = true);
+  EigenStatus status() const { return status_; }
+  int size() const { return n_; }
+
+  // alpha/beta; for an infinite eigenvalue the value is +inf (real) and infinite(j) is true.
+  const VectorXcd& eigenvalues() const;
+  const std::vector<bool>& infinite() const;
+  int infinite_count() const;
+  // Right eigenvectors as complex columns: LAPACK's packing of a complex pair
+  // (columns j, j+1 = Re, Im) is unpacked, so column j+1 is exactly conj(column j).
+  // Each column has max |re|+|im| = 1 (LAPACK's scaling).
+  MatrixXcd eigenvectors() const;
+  // j is the first member of a complex pair (alphai(j) > 0, partner j + 1).
+  bool pair_start(int j) const;
+
+  void set_infinite_tolerance(double t) { tolerance_ = t; }
+
+ private:
+  void check_computed() const;
+  int n_ = 0;
+  int lwork_n_ = -1;  // the order lwork_ was queried for
+  int lwork_ = 0;
+  bool have_vectors_ = false;
+  double tolerance_ = -1.0;  // < 0: default
+  EigenStatus status_ = EigenStatus::not_computed;
+  MatrixXd a_, b_, vr_;
+  VectorXd alphar_, alphai_, beta_;
+  std::vector<double> work_;
+  VectorXcd eigenvalues_;
+  std::vector<bool> infinite_;
+};
+
+class ComplexGeneralizedEigenSolver {
+ public:
+  // Solves A x = lambda B x.
+  EigenStatus compute(const MatrixXcd& a, const MatrixXcd& b, bool vectors = true);
+  EigenStatus status() const { return status_; }
+  int size() const { return n_; }
+
+  const VectorXcd& eigenvalues() const;  // alpha/beta, +inf where infinite(j)
+  const std::vector<bool>& infinite() const;
+  int infinite_count() const;
+  const MatrixXcd& eigenvectors() const;  // max |re|+|im| = 1 per column (LAPACK's scaling)
+
+  void set_infinite_tolerance(double t) { tolerance_ = t; }
+
+ private:
+  void check_computed() const;
+  int n_ = 0;
+  int lwork_n_ = -1;
+  int lwork_ = 0;
+  bool have_vectors_ = false;
+  double tolerance_ = -1.0;
+  EigenStatus status_ = EigenStatus::not_computed;
+  MatrixXcd a_, b_, vr_;
+  VectorXcd alpha_, beta_;
+  std::vector<std::complex<double>> work_;
+  std::vector<double> rwork_;
+  VectorXcd eigenvalues_;
+  std::vector<bool> infinite_;
+};
+
+}  // namespace dynalist::numeric

@@ -1,0 +1,78 @@
+#include "numeric/root_order.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <numeric>
+
+namespace dynalist::numeric {
+
+namespace {
+
+// Negative imaginary part first, then real, then imaginary ascending.
+bool within_modulus_before(cdouble a, cdouble b) {
+  const bool an = a.imag() < 0.0, bn = b.imag() < 0.0;
+  if (an != bn) return an;
+  if (a.real() != b.real()) return a.real() < b.real();
+  return a.imag() < b.imag();
+}
+
+std::vector<int> identity(std::size_t n) {
+  std::vector<int> p(n);
+  std::iota(p.begin(), p.end(), 0);
+  return p;
+}
+
+}  // namespace
+
+double modulus_key(cdouble z) {
+  const double m = std::abs(z);
+  if (!std::isfinite(m) || m == 0.0) return m;
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.9e", m);
+  return std::strtod(buf, nullptr);
+}
+
+std::vector<int> mode_order(const std::vector<cdouble>& roots) {
+  std::vector<int> p = identity(roots.size());
+  auto mod = [&](int i) { return std::abs(roots[static_cast<std::size_t>(i)]); };
+  std::stable_sort(p.begin(), p.end(), [&](int a, int b) { return mod(a) < mod(b); });
+  // Runs of equal modulus (relative 1e-10 to the run's first member), then sort each run.
+  constexpr double tol = 1e-10;
+  std::size_t start = 0;
+  while (start < p.size()) {
+    std::size_t end = start + 1;
+    const double m0 = mod(p[start]);
+    while (end < p.size() && mod(p[end]) - m0 <= tol * m0) ++end;
+    std::sort(p.begin() + static_cast<std::ptrdiff_t>(start),
+              p.begin() + static_cast<std::ptrdiff_t>(end), [&](int a, int b) {
+                return within_modulus_before(roots[static_cast<std::size_t>(a)],
+                                             roots[static_cast<std::size_t>(b)]);
+              });
+    start = end;
+  }
+  return p;
+}
+
+std::vector<int> print_order(const std::vector<cdouble>& roots) {
+  std::vector<int> p = identity(roots.size());
+  std::vector<double> key(roots.size());
+  for (std::size_t i = 0; i < roots.size(); ++i) key[i] = modulus_key(roots[i]);
+  std::sort(p.begin(), p.end(), [&](int a, int b) {
+    const auto ua = static_cast<std::size_t>(a), ub = static_cast<std::size_t>(b);
+    if (key[ua] != key[ub]) return key[ua] > key[ub];
+    return within_modulus_before(roots[ua], roots[ub]);
+  });
+  return p;
+}
+
+void sort_print_order(std::vector<cdouble>& roots) {
+  const std::vector<int> p = print_order(roots);
+  std::vector<cdouble> sorted;
+  sorted.reserve(roots.size());
+  for (int i : p) sorted.push_back(roots[static_cast<std::size_t>(i)]);
+  roots.swap(sorted);
+}
+
+}  // namespace dynalist::numeric

@@ -1,0 +1,135 @@
+// Segment 1: a component's free-coordinate complex modes (METHOD.md, "Segment 1").
+//
+// Mo, Co, Ko = PHI^T (M, C, K) PHI; keep the last NFREE ordered coordinates; solve the
+// 2*NFREE real state problem with dggev; drop infinite roots; order the rest.
+//
+// Normalisation (our choice; segment 3's printed results do not depend on it, see the
+// tests): each mode phi = [y ; lambda y] (state_form.hpp) is scaled so that the component of
+// largest modulus of its lower half is exactly 1 + 0i. Complex pairs are normalised once
+// and the partner set to the exact conjugate, so pairs stay exact conjugates.
+#include <cmath>
+#include <string>
+
+#include "numeric/eigen_bridge.hpp"
+#include "numeric/generalized_eigen.hpp"
+#include "numeric/root_order.hpp"
+#include "numeric/segments.hpp"
+#include "numeric/state_form.hpp"
+
+namespace dynalist::numeric {
+
+namespace {
+
+void check_square(const deck::Matrix& m, int nj, const char* name, const deck::Origins& origins,
+                  diag::Sink& sink) {
+  if (m.rows != nj || m.cols != nj) {
+    sink.error(origins.of(name), std::string(name) + " is " + std::to_string(m.rows) + " x " +
+                                     std::to_string(m.cols) + ", NJ = " + std::to_string(nj) +
+                                     " needs " + std::to_string(nj) + " x " + std::to_string(nj));
+  }
+}
+
+void check_component(const deck::Component& c, const deck::Origins& origins, diag::Sink& sink) {
+  if (c.nj <= 0) sink.error(origins.of("NJ"), "NJ must be positive, is " + std::to_string(c.nj));
+  if (c.ncon < 0 || c.nrigs < 0 || c.nfree < 0) {
+    sink.error(origins.of(c.ncon < 0    ? "NCON"
+                          : c.nrigs < 0 ? "NRIGS"
+                                        : "NFREE"),
+               "NCON, NRIGS and NFREE must not be negative");
+  }
+  check_square(c.amass, c.nj, "AMASS", origins, sink);
+  check_square(c.damp, c.nj, "DAMP", origins, sink);
+  check_square(c.stiff, c.nj, "STIFF", origins, sink);
+  const int ordered = c.ncon + c.nrigs + c.nfree;
+  if (c.phi.rows != c.nj || c.phi.cols != ordered) {
+    sink.error(origins.of("PHI"), "PHI is " + std::to_string(c.phi.rows) + " x " +
+                                      std::to_string(c.phi.cols) +
+                                      ", needs NJ x (NCON+NRIGS+NFREE) = " + std::to_string(c.nj) +
+                                      " x " + std::to_string(ordered));
+  }
+  sink.throw_if_errors();
+}
+
+// Scales v so that its lower half's component of largest modulus is exactly 1.
+void normalise_mode(Eigen::Ref<VectorXcd> v) {
+  const Eigen::Index half = v.size() / 2;
+  Eigen::Index at = half;
+  double best = -1.0;
+  for (Eigen::Index i = half; i < v.size(); ++i) {
+    const double m = std::abs(v(i));
+    if (m > best) best = m, at = i;
+  }
+  if (best <= 0.0) return;
+  const cdouble pivot = v(at);
+  v /= pivot;
+  v(at) = cdouble(1.0, 0.0);
+}
+
+}  // namespace
+
+ComponentData compute_component_modes(const deck::Component& c, const deck::Origins& origins,
+                                      diag::Sink& sink) {
+  check_component(c, origins, sink);
+  ComponentData out;
+  out.name = c.comnam;
+  out.nj = c.nj;
+  out.ncon = c.ncon;
+  out.nrigs = c.nrigs;
+  out.nfree = c.nfree;
+  out.mass = c.amass;
+  out.damping = c.damp;
+  out.stiffness = c.stiff;
+  out.phi = c.phi;
+  out.eigenvectors = ComplexMatrix(2 * c.nfree, 0);
+  if (c.nfree == 0) return out;
+
+  const auto phi = view(c.phi);
+  const Eigen::Index nf = c.nfree, first_free = c.ncon + c.nrigs;
+  const MatrixXd phi_f = phi.middleCols(first_free, nf);
+  const MatrixXd mff = phi_f.transpose() * view(c.amass) * phi_f;
+  const MatrixXd cff = phi_f.transpose() * view(c.damp) * phi_f;
+  const MatrixXd kff = phi_f.transpose() * view(c.stiff) * phi_f;
+  MatrixXd a, b;
+  build_state_form(mff, cff, kff, a, b);
+
+  RealGeneralizedEigenSolver solver;
+  const EigenStatus st = solve_pencil(solver, a, b, true);
+  if (st != EigenStatus::ok) {
+    sink.error(origins.of("COMNAM"), std::string("segment 1: the eigensolution of component ") +
+                                         std::to_string(c.comnam) + " failed: " + to_string(st));
+    sink.throw_if_errors();
+  }
+  MatrixXcd vectors = solver.eigenvectors();
+  const VectorXcd& values = solver.eigenvalues();
+  const auto n = static_cast<int>(values.size());
+  for (int j = 0; j < n; ++j) {
+    normalise_mode(vectors.col(j));
+    if (solver.pair_start(j)) {
+      vectors.col(j + 1) = vectors.col(j).conjugate();
+      ++j;
+    }
+  }
+
+  std::vector<cdouble> finite;
+  std::vector<int> column;
+  for (int j = 0; j < n; ++j) {
+    if (solver.infinite()[static_cast<std::size_t>(j)]) {
+      ++out.dropped_infinite;
+    } else {
+      finite.push_back(values(j));
+      column.push_back(j);
+    }
+  }
+  const std::vector<int> order = mode_order(finite);
+  out.eigenvalues.reserve(order.size());
+  MatrixXcd sorted(2 * nf, static_cast<Eigen::Index>(order.size()));
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    const auto src = static_cast<std::size_t>(order[k]);
+    out.eigenvalues.push_back(finite[src]);
+    sorted.col(static_cast<Eigen::Index>(k)) = vectors.col(column[src]);
+  }
+  out.eigenvectors = to_dense(sorted);
+  return out;
+}
+
+}  // namespace dynalist::numeric

@@ -1,0 +1,261 @@
+// Segment 3: component mode synthesis (METHOD.md, "Segment 3" to "Transformed
+// eigenvectors").
+//
+// Per instance k the local basis Z_k maps the instance's share of the system coordinates,
+// [v_i ; x_i ; eta_k], to its ordered state z_k = [v_nf ; v_f ; x_nf ; x_f]:
+//
+//     Z_k = | E_k  0    0     |     E_k: the instance's non-free coordinates in terms of
+//           | 0    0    Psi_v |          the independent non-free ones (coupling.hpp)
+//           | 0    E_k  0     |
+//           | 0    0    Psi_x |
+//
+// i.e. Z_k = T_k T_c,k of METHOD.md, and the instance adds Z_k^T A_k Z_k (plain transpose)
+// to the system. In the real form Psi's conjugate column pairs (psi, conj psi) are replaced
+// by (Re psi, Im psi): Z_k S with S non-singular, the same eigenvalues from a real pencil.
+// The eigenvector rebuild goes through z_k = Z_k w, so it does not depend on the basis.
+#include <cmath>
+#include <optional>
+#include <stdexcept>
+
+#include "numeric/coupling.hpp"
+#include "numeric/equilibrate.hpp"
+#include "numeric/generalized_eigen.hpp"
+#include "numeric/root_order.hpp"
+#include "numeric/state_form.hpp"
+#include "numeric/synthesis.hpp"
+
+namespace dynalist::numeric {
+
+namespace {
+
+// The kept modes as a real basis, or nothing if some conjugate pair is not whole.
+std::optional<MatrixXd> real_mode_basis(const ComponentData& c) {
+  const auto psi = view(c.eigenvectors);
+  const int m = c.mode_count();
+  MatrixXd basis(psi.rows(), m);
+  std::vector<bool> done(static_cast<std::size_t>(m), false);
+  for (int j = 0; j < m; ++j) {
+    if (done[static_cast<std::size_t>(j)]) continue;
+    const cdouble lj = c.eigenvalues[static_cast<std::size_t>(j)];
+    const double scale = psi.col(j).cwiseAbs().maxCoeff();
+    if (lj.imag() == 0.0) {
+      if (psi.col(j).imag().cwiseAbs().maxCoeff() > 1e-14 * scale) return std::nullopt;
+      basis.col(j) = psi.col(j).real();
+      done[static_cast<std::size_t>(j)] = true;
+      continue;
+    }
+    int partner = -1;
+    for (int p = j + 1; p < m && partner < 0; ++p) {
+      if (done[static_cast<std::size_t>(p)] ||
+          c.eigenvalues[static_cast<std::size_t>(p)] != std::conj(lj)) {
+        continue;
+      }
+      if ((psi.col(p) - psi.col(j).conjugate()).cwiseAbs().maxCoeff() <= 1e-13 * scale) {
+        partner = p;
+      }
+    }
+    if (partner < 0) return std::nullopt;
+    basis.col(j) = psi.col(j).real();
+    basis.col(partner) = psi.col(j).imag();
+    done[static_cast<std::size_t>(j)] = done[static_cast<std::size_t>(partner)] = true;
+  }
+  return basis;
+}
+
+template <class S>
+struct Assembled {
+  EigenMatrix<S> a, b;
+  std::vector<EigenMatrix<S>> basis;  // Z_k
+  std::vector<int> eta_offset;        // first system index of eta_k
+  int independent = 0;                // N_in
+};
+
+template <class S>
+Assembled<S> assemble(const Coupling& cp, const std::vector<EigenMatrix<S>>& psi) {
+  Assembled<S> out;
+  const int ni = static_cast<int>(cp.independent_nonfree.size());
+  out.independent = ni;
+  int size = 2 * ni;
+  for (const auto& p : psi) {
+    out.eta_offset.push_back(size);
+    size += static_cast<int>(p.cols());
+  }
+  out.a.setZero(size, size);
+  out.b.setZero(size, size);
+  std::vector<int> global;
+  for (std::size_t k = 0; k < cp.instances.size(); ++k) {
+    const Instance& inst = cp.instances[k];
+    const ComponentData& c = *inst.data;
+    const int n = inst.ordered, nn = inst.nonfree, nf = n - nn;
+    const int m = static_cast<int>(psi[k].cols());
+    const int local = 2 * ni + m;
+    const MatrixXd e = cp.nonfree_map(inst);
+    EigenMatrix<S> z = EigenMatrix<S>::Zero(2 * n, local);
+    z.block(0, 0, nn, ni) = e.cast<S>();
+    z.block(n, ni, nn, ni) = e.cast<S>();
+    if (m > 0) {
+      z.block(nn, 2 * ni, nf, m) = psi[k].topRows(nf);
+      z.block(n + nn, 2 * ni, nf, m) = psi[k].bottomRows(nf);
+    }
+
+    const auto phi = view(c.phi);
+    const MatrixXd mo = phi.transpose() * view(c.mass) * phi;
+    const MatrixXd co = phi.transpose() * view(c.damping) * phi;
+    const MatrixXd ko = phi.transpose() * view(c.stiffness) * phi;
+    MatrixXd ak, bk;
+    build_state_form(mo, co, ko, ak, bk);
+    const EigenMatrix<S> a_loc = z.transpose() * (ak.cast<S>() * z);
+    const EigenMatrix<S> b_loc = z.transpose() * (bk.cast<S>() * z);
+
+    global.resize(static_cast<std::size_t>(local));
+    for (int l = 0; l < local; ++l) {
+      global[static_cast<std::size_t>(l)] = l < 2 * ni ? l : out.eta_offset[k] + (l - 2 * ni);
+    }
+    for (int col = 0; col < local; ++col) {
+      const int gc = global[static_cast<std::size_t>(col)];
+      for (int row = 0; row < local; ++row) {
+        const int gr = global[static_cast<std::size_t>(row)];
+        out.a(gr, gc) += a_loc(row, col);
+        out.b(gr, gc) += b_loc(row, col);
+      }
+    }
+    out.basis.push_back(std::move(z));
+  }
+  return out;
+}
+
+// One root's spatial eigenvector, instance after instance, normalised.
+template <class S>
+std::vector<cdouble> rebuild(const Coupling& cp, const Assembled<S>& sys, const VectorXcd& w,
+                             cdouble lambda, bool from_velocity, int& dominant) {
+  const int ni = sys.independent;
+  std::vector<cdouble> u;
+  u.reserve(static_cast<std::size_t>(cp.spatial_total));
+  for (std::size_t k = 0; k < cp.instances.size(); ++k) {
+    const Instance& inst = cp.instances[k];
+    const auto& z = sys.basis[k];
+    const Eigen::Index m = z.cols() - 2 * ni;
+    VectorXcd wl(z.cols());
+    wl.head(2 * ni) = w.head(2 * ni);
+    wl.tail(m) = w.segment(sys.eta_offset[k], m);
+    const VectorXcd state = z.template cast<cdouble>() * wl;
+    const auto phi = view(inst.data->phi).template cast<cdouble>();
+    const VectorXcd spatial = from_velocity ? VectorXcd(phi * state.head(inst.ordered) / lambda)
+                                            : VectorXcd(phi * state.tail(inst.ordered));
+    for (Eigen::Index i = 0; i < spatial.size(); ++i) u.push_back(spatial(i));
+  }
+  dominant = 0;
+  double best = -1.0;
+  for (std::size_t i = 0; i < u.size(); ++i) {
+    if (std::abs(u[i]) > best) best = std::abs(u[i]), dominant = static_cast<int>(i);
+  }
+  if (best > 0.0) {
+    const cdouble pivot = u[static_cast<std::size_t>(dominant)];
+    for (auto& x : u) x /= pivot;
+    u[static_cast<std::size_t>(dominant)] = cdouble(1.0, 0.0);
+  }
+  return u;
+}
+
+template <class S, class Solver>
+void solve_and_fill(const Coupling& cp, const Assembled<S>& sys, const SynthesisOptions& options,
+                    const deck::Origins& origins, diag::Sink& sink, SynthesisResult& result) {
+  Solver solver;
+  EigenMatrix<S> a = sys.a, b = sys.b;
+  const VectorXd scale = equilibrate(a, b);
+  const EigenStatus st = solve_pencil(solver, a, b, true);
+  if (st != EigenStatus::ok) {
+    sink.error(origins.of("NCOMP"),
+               std::string("segment 3: the eigensolution of the synthesized system failed: ") +
+                   to_string(st));
+    sink.throw_if_errors();
+  }
+  const VectorXcd& values = solver.eigenvalues();
+  const MatrixXcd vectors = scale.asDiagonal() * solver.eigenvectors();
+  std::vector<cdouble> finite;
+  std::vector<int> column;
+  double largest = 0.0;
+  for (Eigen::Index j = 0; j < values.size(); ++j) {
+    if (solver.infinite()[static_cast<std::size_t>(j)]) {
+      ++result.dropped_infinite;
+      continue;
+    }
+    finite.push_back(values(j));
+    column.push_back(static_cast<int>(j));
+    largest = std::max(largest, std::abs(values(j)));
+  }
+  const double norm_a = sys.a.norm(), norm_b = sys.b.norm();
+  for (int idx : print_order(finite)) {
+    const cdouble lambda = finite[static_cast<std::size_t>(idx)];
+    const auto w = vectors.col(column[static_cast<std::size_t>(idx)]);
+    Root r;
+    r.lambda = lambda;
+    // A zero root (rigid body) has no velocity: rebuild it from displacements.
+    const bool zero = std::abs(lambda) <= 1e-10 * largest;
+    const bool from_velocity = options.rebuild == SynthesisOptions::Rebuild::velocity && !zero;
+    r.eigenvector = rebuild(cp, sys, w, lambda, from_velocity, r.dominant);
+    const VectorXcd res =
+        lambda * (sys.a.template cast<cdouble>() * w) + sys.b.template cast<cdouble>() * w;
+    const double denom = (std::abs(lambda) * norm_a + norm_b) * w.norm();
+    r.residual = denom > 0.0 ? res.norm() / denom : res.norm();
+    result.roots.push_back(std::move(r));
+  }
+}
+
+}  // namespace
+
+bool pairs_whole(const ComponentData& c) {
+  return real_mode_basis(c).has_value();
+}
+
+SynthesisResult synthesize(const std::vector<ComponentData>& edited, const deck::Segment3& s,
+                           const deck::Origins& origins, diag::Sink& sink,
+                           const SynthesisOptions& options) {
+  const Coupling cp = couple(edited, s, origins, sink);
+  SynthesisResult result;
+  result.independent_nonfree = static_cast<int>(cp.independent_nonfree.size());
+  result.g_dependent_condition = cp.g_dependent_condition;
+  for (const auto& inst : cp.instances) {
+    result.instance_names.push_back(inst.data->name);
+    result.instance_nj.push_back(inst.data->nj);
+  }
+
+  std::vector<MatrixXd> real_psi;
+  bool real = options.form != SynthesisOptions::Form::complex_only;
+  for (const auto& inst : cp.instances) {
+    if (!real) break;
+    auto basis = real_mode_basis(*inst.data);
+    if (!basis) {
+      real = false;
+      break;
+    }
+    real_psi.push_back(std::move(*basis));
+  }
+  if (options.form == SynthesisOptions::Form::real_only && !real) {
+    throw std::invalid_argument("synthesize: real form requested but a conjugate pair is split");
+  }
+  result.real_form = real;
+  if (real) {
+    Assembled<double> sys = assemble(cp, real_psi);
+    result.system_size = static_cast<int>(sys.a.rows());
+    solve_and_fill<double, RealGeneralizedEigenSolver>(cp, sys, options, origins, sink, result);
+    result.a_real = to_dense(sys.a);
+    result.b_real = to_dense(sys.b);
+  } else {
+    std::vector<MatrixXcd> psi;
+    for (const auto& inst : cp.instances) psi.push_back(view(inst.data->eigenvectors));
+    Assembled<cdouble> sys = assemble(cp, psi);
+    result.system_size = static_cast<int>(sys.a.rows());
+    solve_and_fill<cdouble, ComplexGeneralizedEigenSolver>(cp, sys, options, origins, sink, result);
+    result.a_complex = to_dense(sys.a);
+    result.b_complex = to_dense(sys.b);
+  }
+  return result;
+}
+
+SynthesisResult synthesize(const std::vector<ComponentData>& edited, const deck::Segment3& s,
+                           const deck::Origins& origins, diag::Sink& sink) {
+  return synthesize(edited, s, origins, sink, SynthesisOptions{});
+}
+
+}  // namespace dynalist::numeric

@@ -1,0 +1,32 @@
+// Options of segment 3 beyond the deck: which form of the synthesized problem to solve and
+// which half of the state rebuilds the eigenvectors. The defaults are what DYNALIST does;
+// the others exist so that tests can show they agree (form) or that they do not (half).
+#pragma once
+
+#include "numeric/segments.hpp"
+
+namespace dynalist::numeric {
+
+struct SynthesisOptions {
+  enum class Form {
+    automatic,     // real (dggev) when every kept conjugate pair is whole, else complex
+    complex_only,  // always the complex basis (zggev)
+    real_only,     // the real basis; std::invalid_argument if some pair is not whole
+  };
+  enum class Rebuild {
+    velocity,      // u = PHI [v_nf ; Psi_v eta] / lambda (METHOD.md; zero roots: displacement)
+    displacement,  // u = PHI [x_nf ; Psi_x eta] (for comparison only)
+  };
+  Form form = Form::automatic;
+  Rebuild rebuild = Rebuild::velocity;
+};
+
+SynthesisResult synthesize(const std::vector<ComponentData>& edited, const deck::Segment3& s,
+                           const deck::Origins& origins, diag::Sink& sink,
+                           const SynthesisOptions& options);
+
+// True when every kept mode of every component is real or has its exact conjugate partner
+// kept too (the real form is possible).
+bool pairs_whole(const ComponentData& c);
+
+}  // namespace dynalist::numeric
