@@ -1,0 +1,146 @@
+// $COMPO -> Component: NJ x NJ AMASS/DAMP/STIFF (mirrored when ISYMC/ISYMK=0),
+// PHI NJ x (NCON+NRIGS+NFREE), NCORCN the NFREE free coordinates.
+#include <array>
+#include <set>
+
+#include "deck/build_groups.hpp"
+#include "deck/group_values.hpp"
+#include "deck/limits.hpp"
+
+namespace dynalist::deck::detail {
+
+namespace {
+
+constexpr std::array<VarSpec, 13> kCompoVars = {{
+    {"COMNAM", VarType::real, 0},
+    {"NJ", VarType::integer, 0},
+    {"IFOUT", VarType::integer, 0},
+    {"NCON", VarType::integer, 0},
+    {"NRIGS", VarType::integer, 0},
+    {"NFREE", VarType::integer, 0},
+    {"ISYMC", VarType::integer, 0},
+    {"ISYMK", VarType::integer, 0},
+    {"AMASS", VarType::real, 2},
+    {"DAMP", VarType::real, 2},
+    {"STIFF", VarType::real, 2},
+    {"NCORCN", VarType::integer, 1},
+    {"PHI", VarType::real, 2},
+}};
+
+void mirror_upper(Matrix& m, Origins& origins, const std::string& name) {
+  for (int j = 0; j < m.cols; ++j)
+    for (int i = 0; i < j; ++i) {
+      m(j, i) = m(i, j);
+      if (origins.has(name, i + 1, j + 1))
+        origins.set(name, j + 1, i + 1, origins.of(name, i + 1, j + 1));
+    }
+}
+
+}  // namespace
+
+Component build_component(const namelist::Group& compo, card::Reporter& report, Origins& origins) {
+  GroupValues v(compo, kCompoVars, report, origins);
+  Component c;
+  c.comnam = v.real("COMNAM").value_or(0.0);
+  const std::optional<int> nj = v.integer("NJ");
+  c.ifout = v.integer("IFOUT").value_or(0);
+  c.ncon = v.integer("NCON").value_or(0);
+  c.nrigs = v.integer("NRIGS").value_or(0);
+  c.nfree = v.integer("NFREE").value_or(0);
+  c.isymc = v.integer("ISYMC").value_or(1);
+  c.isymk = v.integer("ISYMK").value_or(1);
+
+  bool sizes_ok = true;
+  if (!nj) {
+    report.error(compo.where, "$COMPO without NJ (the number of coordinates of the component)");
+    sizes_ok = false;
+  } else if (*nj < 1 || *nj > limits::kMaxNJ) {
+    report.error(v.where("NJ"), "NJ=" + std::to_string(*nj) + " is out of range 1.." +
+                                    std::to_string(limits::kMaxNJ) + " (limit of this program)");
+    sizes_ok = false;
+  } else {
+    c.nj = *nj;
+  }
+  for (const char* name : {"NCON", "NRIGS", "NFREE"}) {
+    const int value = name[1] == 'C' ? c.ncon : name[1] == 'R' ? c.nrigs : c.nfree;
+    if (value < 0 || value > limits::kMaxOrdered) {
+      report.error(v.where(name), std::string(name) + "=" + std::to_string(value) +
+                                      " is out of range 0.." + std::to_string(limits::kMaxOrdered));
+      sizes_ok = false;
+    }
+  }
+  const long long ordered = static_cast<long long>(c.ncon) + c.nrigs + c.nfree;
+  if (sizes_ok && ordered > limits::kMaxOrdered) {
+    report.error(v.where("NFREE"), "NCON+NRIGS+NFREE=" + std::to_string(ordered) +
+                                       " is more than " + std::to_string(limits::kMaxOrdered));
+    sizes_ok = false;
+  }
+  if (sizes_ok && c.nfree > c.nj) {
+    report.error(v.where("NFREE"),
+                 "NFREE=" + std::to_string(c.nfree) + " is more than NJ=" + std::to_string(c.nj));
+  }
+  if (sizes_ok && ordered == 0) {
+    report.error(compo.where, "NCON+NRIGS+NFREE is 0: the component has no coordinates to keep");
+  }
+  if (!sizes_ok) return c;  // nothing can be sized
+
+  const Extent nj_extent{c.nj, "NJ=" + std::to_string(c.nj)};
+  const Extent ordered_extent{ordered, "NCON+NRIGS+NFREE=" + std::to_string(ordered)};
+  c.amass = Matrix(c.nj, c.nj);
+  c.damp = Matrix(c.nj, c.nj);
+  c.stiff = Matrix(c.nj, c.nj);
+  c.phi = Matrix(c.nj, static_cast<int>(ordered));
+  v.fill_matrix("AMASS", c.amass, nj_extent, nj_extent);
+  v.fill_matrix("DAMP", c.damp, nj_extent, nj_extent, c.isymc == 0, "ISYMC");
+  v.fill_matrix("STIFF", c.stiff, nj_extent, nj_extent, c.isymk == 0, "ISYMK");
+  if (c.isymc == 0) mirror_upper(c.damp, origins, "DAMP");
+  if (c.isymk == 0) mirror_upper(c.stiff, origins, "STIFF");
+  if (!v.given("AMASS")) report.warning(compo.where, "AMASS not given: the component has no mass");
+
+  if (v.given("PHI")) {
+    v.fill_matrix("PHI", c.phi, nj_extent, ordered_extent);
+    for (int j = 0; j < c.phi.cols; ++j) {
+      bool any = false;
+      for (int i = 0; i < c.phi.rows && !any; ++i) any = c.phi(i, j) != 0.0;
+      if (!any)
+        report.warning(v.where("PHI"), "PHI column " + std::to_string(j + 1) + " is all zero (" +
+                                           ordered_extent.why + " columns expected)");
+    }
+  } else {
+    report.error(compo.where, "PHI not given: it maps the " + ordered_extent.why +
+                                  " ordered coordinates to the NJ spatial ones");
+  }
+
+  c.ncorcn.assign(static_cast<std::size_t>(c.nfree), 0);
+  if (c.nfree > 0 && !v.given("NCORCN")) {
+    report.error(v.where("NFREE"), "NFREE=" + std::to_string(c.nfree) +
+                                       " but NCORCN (the free coordinates) is not given");
+  } else if (v.given("NCORCN")) {
+    const long long given = v.vector_extent("NCORCN");
+    if (given > c.nfree) {
+      report.error(v.where("NCORCN"), "NCORCN has " + std::to_string(given) +
+                                          " values but NFREE=" + std::to_string(c.nfree));
+    } else {
+      const long long distinct =
+          v.fill_vector("NCORCN", c.ncorcn, {c.nfree, "NFREE=" + std::to_string(c.nfree)});
+      if (distinct != c.nfree)
+        report.error(v.where("NCORCN"), "NCORCN has " + std::to_string(distinct) +
+                                            " values but NFREE=" + std::to_string(c.nfree));
+      std::set<int> seen;
+      for (std::size_t k = 0; k < c.ncorcn.size(); ++k) {
+        const int value = c.ncorcn[k];
+        const diag::SourceRef at = origins.of("NCORCN", static_cast<int>(k) + 1);
+        if (value == 0 && distinct != c.nfree) continue;  // already reported as missing
+        if (value < 1 || value > c.nj)
+          report.error(at, "NCORCN(" + std::to_string(k + 1) + ")=" + std::to_string(value) +
+                               " is not a coordinate 1.." + std::to_string(c.nj) + " (NJ)");
+        else if (!seen.insert(value).second)
+          report.error(at, "NCORCN(" + std::to_string(k + 1) + ")=" + std::to_string(value) +
+                               " repeats a free coordinate");
+      }
+    }
+  }
+  return c;
+}
+
+}  // namespace dynalist::deck::detail
