@@ -6,6 +6,7 @@
 
 #include "listing/edit.hpp"
 #include "listing/records.hpp"
+#include "listing/segment_blocks.hpp"
 
 namespace dynalist::listing {
 namespace {
@@ -51,6 +52,11 @@ void print_component(Printer& p, const deck::Component& c) {
 }
 
 void print_synthesis_input(Printer& p, const deck::Segment3& s) {
+  print_synthesis_header(p, s);
+  print_constraint_block(p, s);
+}
+
+void print_constraint_block(Printer& p, const deck::Segment3& s) {
   p.skip(
       "THE MATRIX OF CONSTRAINTS (MATRIX G).");  // (1H0,37HTHE MATRIX OF CONSTRAINTS (MATRIX G).)
   for (int j = 0; j < s.g.cols; ++j) {

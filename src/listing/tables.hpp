@@ -12,9 +12,12 @@ namespace dynalist::listing {
 // Tables 2-6: header lines, AMASS, DAMP, STIFF, PHI listed by rows, the free coordinates.
 void print_component(Printer& p, const deck::Component& c);
 
-// Table 7: G by columns, then IARANG (from "0THE MATRIX OF CONSTRAINTS" on). The
-// segment's own header lines are print_synthesis_header's (listing/segments.hpp).
+// Segment 3's input: its own header lines (print_synthesis_header: NCOMP, NROWG, PRENAM),
+// then Table 7.
 void print_synthesis_input(Printer& p, const deck::Segment3& s);
+
+// Table 7 alone: G by columns, then IARANG (from "0THE MATRIX OF CONSTRAINTS" on).
+void print_constraint_block(Printer& p, const deck::Segment3& s);
 
 // Table 9: the eigenvalues, then each root's transformed eigenvector, in the result's order.
 void print_results(Printer& p, const numeric::SynthesisResult& r);

@@ -76,8 +76,18 @@ TEST(Tables, LongRowsWrapTenValuesALine) {
 
 TEST(Tables, Table7GAndIarang) {
   Printer p;
-  print_synthesis_input(p, table7_segment3());
+  print_constraint_block(p, table7_segment3());
   EXPECT_EQ(p.text(), golden("tvs14-table7.lst"));
+}
+
+TEST(Tables, SynthesisInputIsTheHeaderLinesThenTable7) {
+  Printer p;
+  print_synthesis_input(p, table7_segment3());
+  const std::string text = p.text();
+  const std::string table7 = golden("tvs14-table7.lst");
+  ASSERT_GT(text.size(), table7.size());
+  EXPECT_EQ(text.substr(text.size() - table7.size()), table7);
+  EXPECT_EQ(text.rfind("1THE FOLLOWING INFORMATION IS FOR THE SYNTHESIS", 0), 0u);
 }
 
 TEST(Tables, Table9EigenvaluesThenRootOne) {
