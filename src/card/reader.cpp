@@ -98,6 +98,8 @@ class Reader {
       return card;
     }
     std::string text = options_.expand_tabs ? expand_tabs(raw) : std::string(raw);
+    int bad_bytes = 0;
+    std::size_t bad_index = 0;
     for (std::size_t i = 0; i < text.size(); ++i) {
       const auto b = static_cast<unsigned char>(text[i]);
       const int column = static_cast<int>(i) + 1;
@@ -108,9 +110,13 @@ class Reader {
                                "multiple-of-8 column stops)"});
         text[i] = ' ';
       } else if (b < 0x20 || b > 0x7E) {
-        pending.push_back({diag::Severity::error, column,
-                           "byte " + hex_byte(b) + " in column " + std::to_string(column) +
-                               " is not printable ASCII"});
+        // One error per card: a UTF-8 or binary line would otherwise give dozens.
+        if (bad_bytes++ == 0) {
+          bad_index = pending.size();
+          pending.push_back({diag::Severity::error, column,
+                             "byte " + hex_byte(b) + " in column " + std::to_string(column) +
+                                 " is not printable ASCII"});
+        }
         text[i] = ' ';
       } else if (b >= 'a' && b <= 'z') {
         if (!warned_lower_case_) {
@@ -121,6 +127,10 @@ class Reader {
         }
         text[i] = static_cast<char>(b - 'a' + 'A');
       }
+    }
+    if (bad_bytes > 1) {
+      pending[bad_index].message +=
+          " (and " + std::to_string(bad_bytes - 1) + " more on this card)";
     }
     if (text.size() > static_cast<std::size_t>(kCardColumns)) {
       pending.push_back({diag::Severity::error, kCardColumns + 1,
