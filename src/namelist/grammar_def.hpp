@@ -32,6 +32,7 @@ struct value_class : x3::annotate_on_success {};
 struct subscript_class : x3::annotate_on_success {};
 struct token_class {};
 struct repeat_class {};
+struct value_list_class {};
 
 using x3::alnum;
 using x3::alpha;
@@ -44,9 +45,10 @@ name_type const name = "name";
 item_type const item = "item";
 item_start_type const item_start = "item";
 x3::rule<value_class, ast::Value> const value = "value";
-x3::rule<subscript_class, ast::Subscript> const subscript = "subscript";
+x3::rule<subscript_class, ast::Subscript> const subscript = "a subscript";
 x3::rule<token_class, std::string> const token = "constant";
 x3::rule<repeat_class, std::string> const repeat = "repeat count";
+x3::rule<value_list_class, std::vector<ast::Value>> const value_list = "a value";
 
 // Delimiters end a token: blank, newline (end of card), ',', '$', '=', '(', ')', '*'.
 auto const token_def = lexeme[+(char_ - char_(" \n,$=()*"))];
@@ -55,9 +57,9 @@ auto const item_start_def = x3::omit[name >> (lit('=') | lit('('))];
 auto const repeat_def = lexeme[+digit >> lit('*')];
 auto const value_def = !item_start >> -repeat >> token;
 auto const subscript_def = token;
-auto const item_def = name >> -(lit('(') > (subscript % ',') > lit(')')) >> lit('=') >
-                      (value % ',');
+auto const value_list_def = value % ',';
+auto const item_def = name >> -(lit('(') > (subscript % ',') > lit(')')) >> lit('=') > value_list;
 
-BOOST_SPIRIT_DEFINE(name, item, item_start, value, subscript, token, repeat)
+BOOST_SPIRIT_DEFINE(name, item, item_start, value, subscript, token, repeat, value_list)
 
 }  // namespace dynalist::namelist::grammar
