@@ -20,8 +20,12 @@ struct ComponentData {
   deck::Matrix phi;                       // NJ x (NCON+NRIGS+NFREE)
   // Modes in METHOD.md order (ascending modulus, negative imaginary part first).
   std::vector<cdouble> eigenvalues;
-  ComplexMatrix eigenvectors;  // 2*NFREE x modes: [lambda psi ; psi] per column
-  int dropped_infinite = 0;    // infinite eigenvalues dropped (singular free mass)
+  // 2*NFREE x modes: the right eigenvectors of (lambda A + B) z = 0 as they come out of
+  // A = [[C, M], [M, 0]], B = [[K, 0], [0, -M]]: z = [y ; lambda y]. The upper half is
+  // what METHOD.md calls the velocity half (Psi_v), the lower half the displacement half
+  // (Psi_x). Normalised so that the lower half's largest component is exactly 1.
+  ComplexMatrix eigenvectors;
+  int dropped_infinite = 0;  // infinite eigenvalues dropped (singular free mass)
   // After segment 2: the 1-based segment-1 mode number of each kept column.
   std::vector<int> original_mode_numbers;
 

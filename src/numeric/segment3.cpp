@@ -124,37 +124,60 @@ Assembled<S> assemble(const Coupling& cp, const std::vector<EigenMatrix<S>>& psi
   return out;
 }
 
-// One root's spatial eigenvector, instance after instance, normalised.
+// M W for a real or complex M and complex W, as real GEMMs when M is real.
+MatrixXcd times(const MatrixXd& m, const MatrixXcd& w) {
+  MatrixXcd out(m.rows(), w.cols());
+  out.real().noalias() = m * w.real();
+  out.imag().noalias() = m * w.imag();
+  return out;
+}
+MatrixXcd times(const MatrixXcd& m, const MatrixXcd& w) {
+  return m * w;
+}
+
+// The spatial eigenvectors of all roots (columns of w, roots lambda), instance after
+// instance: u = PHI [v_nf ; Psi_v eta] / lambda, or PHI [x_nf ; Psi_x eta] where
+// from_velocity is false. All roots at once, so the work is a few matrix products.
 template <class S>
-std::vector<cdouble> rebuild(const Coupling& cp, const Assembled<S>& sys, const VectorXcd& w,
-                             cdouble lambda, bool from_velocity, int& dominant) {
+MatrixXcd rebuild(const Coupling& cp, const Assembled<S>& sys, const MatrixXcd& w,
+                  const VectorXcd& lambda, const std::vector<bool>& from_velocity) {
   const int ni = sys.independent;
-  std::vector<cdouble> u;
-  u.reserve(static_cast<std::size_t>(cp.spatial_total));
+  MatrixXcd u(cp.spatial_total, w.cols());
   for (std::size_t k = 0; k < cp.instances.size(); ++k) {
     const Instance& inst = cp.instances[k];
     const auto& z = sys.basis[k];
     const Eigen::Index m = z.cols() - 2 * ni;
-    VectorXcd wl(z.cols());
-    wl.head(2 * ni) = w.head(2 * ni);
-    wl.tail(m) = w.segment(sys.eta_offset[k], m);
-    const VectorXcd state = z.template cast<cdouble>() * wl;
-    const auto phi = view(inst.data->phi).template cast<cdouble>();
-    const VectorXcd spatial = from_velocity ? VectorXcd(phi * state.head(inst.ordered) / lambda)
-                                            : VectorXcd(phi * state.tail(inst.ordered));
-    for (Eigen::Index i = 0; i < spatial.size(); ++i) u.push_back(spatial(i));
-  }
-  dominant = 0;
-  double best = -1.0;
-  for (std::size_t i = 0; i < u.size(); ++i) {
-    if (std::abs(u[i]) > best) best = std::abs(u[i]), dominant = static_cast<int>(i);
-  }
-  if (best > 0.0) {
-    const cdouble pivot = u[static_cast<std::size_t>(dominant)];
-    for (auto& x : u) x /= pivot;
-    u[static_cast<std::size_t>(dominant)] = cdouble(1.0, 0.0);
+    MatrixXcd wl(z.cols(), w.cols());
+    wl.topRows(2 * ni) = w.topRows(2 * ni);
+    wl.bottomRows(m) = w.middleRows(sys.eta_offset[k], m);
+    const MatrixXcd state = times(z, wl);
+    const MatrixXd phi = view(inst.data->phi);
+    const MatrixXcd velocity = times(phi, MatrixXcd(state.topRows(inst.ordered)));
+    const MatrixXcd displacement = times(phi, MatrixXcd(state.bottomRows(inst.ordered)));
+    for (Eigen::Index j = 0; j < w.cols(); ++j) {
+      u.col(j).segment(inst.spatial_offset, inst.data->nj) =
+          from_velocity[static_cast<std::size_t>(j)] ? VectorXcd(velocity.col(j) / lambda(j))
+                                                     : VectorXcd(displacement.col(j));
+    }
   }
   return u;
+}
+
+// Normalised on the component of largest modulus (the first such), set to exactly 1.
+std::vector<cdouble> normalised(const Eigen::Ref<const VectorXcd>& u, int& dominant) {
+  Eigen::Index at = 0;
+  double best = -1.0;
+  for (Eigen::Index i = 0; i < u.size(); ++i) {
+    if (std::abs(u(i)) > best) best = std::abs(u(i)), at = i;
+  }
+  std::vector<cdouble> out(u.data(), u.data() + u.size());
+  dominant = static_cast<int>(at);
+  if (best > 0.0) {
+    const cdouble pivot = u(at);
+    for (auto& x : out) x /= pivot;
+    out[static_cast<std::size_t>(at)] = cdouble(1.0, 0.0);
+  }
+  return out;
 }
 
 template <class S, class Solver>
@@ -171,7 +194,6 @@ void solve_and_fill(const Coupling& cp, const Assembled<S>& sys, const Synthesis
     sink.throw_if_errors();
   }
   const VectorXcd& values = solver.eigenvalues();
-  const MatrixXcd vectors = scale.asDiagonal() * solver.eigenvectors();
   std::vector<cdouble> finite;
   std::vector<int> column;
   double largest = 0.0;
@@ -184,20 +206,35 @@ void solve_and_fill(const Coupling& cp, const Assembled<S>& sys, const Synthesis
     column.push_back(static_cast<int>(j));
     largest = std::max(largest, std::abs(values(j)));
   }
+  // The finite roots in print order, their eigenvectors back in unscaled coordinates.
+  const std::vector<int> order = print_order(finite);
+  const auto count = static_cast<Eigen::Index>(order.size());
+  VectorXcd lambda(count);
+  MatrixXcd w(sys.a.rows(), count);
+  std::vector<bool> from_velocity(order.size());
+  {
+    const MatrixXcd& all = solver.eigenvectors();
+    for (Eigen::Index j = 0; j < count; ++j) {
+      const auto src = static_cast<std::size_t>(order[static_cast<std::size_t>(j)]);
+      lambda(j) = finite[src];
+      w.col(j) = scale.asDiagonal() * all.col(column[src]);
+      // A zero root (rigid body) has no velocity: rebuild it from displacements.
+      const bool zero = std::abs(lambda(j)) <= 1e-10 * largest;
+      from_velocity[static_cast<std::size_t>(j)] =
+          options.rebuild == SynthesisOptions::Rebuild::velocity && !zero;
+    }
+  }
+  const MatrixXcd u = rebuild(cp, sys, w, lambda, from_velocity);
+  const MatrixXcd aw = times(sys.a, w), bw = times(sys.b, w);
   const double norm_a = sys.a.norm(), norm_b = sys.b.norm();
-  for (int idx : print_order(finite)) {
-    const cdouble lambda = finite[static_cast<std::size_t>(idx)];
-    const auto w = vectors.col(column[static_cast<std::size_t>(idx)]);
+  result.roots.reserve(order.size());
+  for (Eigen::Index j = 0; j < count; ++j) {
     Root r;
-    r.lambda = lambda;
-    // A zero root (rigid body) has no velocity: rebuild it from displacements.
-    const bool zero = std::abs(lambda) <= 1e-10 * largest;
-    const bool from_velocity = options.rebuild == SynthesisOptions::Rebuild::velocity && !zero;
-    r.eigenvector = rebuild(cp, sys, w, lambda, from_velocity, r.dominant);
-    const VectorXcd res =
-        lambda * (sys.a.template cast<cdouble>() * w) + sys.b.template cast<cdouble>() * w;
-    const double denom = (std::abs(lambda) * norm_a + norm_b) * w.norm();
-    r.residual = denom > 0.0 ? res.norm() / denom : res.norm();
+    r.lambda = lambda(j);
+    r.eigenvector = normalised(u.col(j), r.dominant);
+    const double res = (lambda(j) * aw.col(j) + bw.col(j)).norm();
+    const double denom = (std::abs(lambda(j)) * norm_a + norm_b) * w.col(j).norm();
+    r.residual = denom > 0.0 ? res / denom : res;
     result.roots.push_back(std::move(r));
   }
 }

@@ -1,0 +1,110 @@
+// METHOD.md's exactness check: with every mode kept, T is square and the synthesis must
+// give the roots of the directly coupled system.
+#include <gtest/gtest.h>
+
+#include <numeric>
+#include <random>
+
+#include "numeric/direct.hpp"
+#include "numeric/segments.hpp"
+#include "numeric/synthesis.hpp"
+#include "random_system.hpp"
+#include "tvs14.hpp"
+
+namespace dynalist::numeric {
+namespace {
+
+deck::Segment2 keep_all(const std::vector<ComponentData>& file) {
+  deck::Segment2 s;
+  for (const auto& c : file) {
+    s.nmode2.push_back(c.mode_count());
+    std::vector<int> modes(static_cast<std::size_t>(c.mode_count()));
+    std::iota(modes.begin(), modes.end(), 1);
+    s.modes.push_back(modes);
+  }
+  return s;
+}
+
+// Largest relative distance from each root of `a` to its nearest unused root of `b`.
+double worst_match(const std::vector<cdouble>& a, const std::vector<cdouble>& b) {
+  std::vector<bool> used(b.size(), false);
+  double worst = 0.0;
+  for (cdouble x : a) {
+    std::size_t best = b.size();
+    double dist = 1e300;
+    for (std::size_t j = 0; j < b.size(); ++j) {
+      if (!used[j] && std::abs(x - b[j]) < dist) dist = std::abs(x - b[j]), best = j;
+    }
+    if (best == b.size()) return 1e300;
+    used[best] = true;
+    worst = std::max(worst, dist / std::abs(x));
+  }
+  return worst;
+}
+
+std::vector<cdouble> lambdas(const SynthesisResult& r) {
+  std::vector<cdouble> out;
+  for (const auto& root : r.roots) out.push_back(root.lambda);
+  return out;
+}
+
+void expect_exact(const std::vector<ComponentData>& file, const deck::Segment3& syn,
+                  SynthesisOptions::Form form) {
+  deck::Origins origins;
+  diag::Sink sink;
+  const auto edited = edit_modes(file, keep_all(file), origins, sink);
+  SynthesisOptions options;
+  options.form = form;
+  const SynthesisResult r = synthesize(edited, syn, origins, sink, options);
+  int dropped = -1;
+  const std::vector<cdouble> direct = direct_coupled_roots(file, syn, origins, sink, &dropped);
+  EXPECT_EQ(dropped, 0);
+  ASSERT_EQ(r.roots.size(), direct.size());
+  EXPECT_LT(worst_match(lambdas(r), direct), 1e-9);
+  EXPECT_LT(worst_match(direct, lambdas(r)), 1e-9);
+  for (const auto& root : r.roots) EXPECT_LT(root.residual, 1e-10) << root.lambda;
+}
+
+TEST(Exactness, TvsCarWithAllTwelveTruckModes) {
+  deck::Origins origins;
+  diag::Sink sink;
+  const std::vector<ComponentData> file = {compute_component_modes(testing::truck(), origins, sink),
+                                           compute_component_modes(testing::body(), origins, sink)};
+  expect_exact(file, testing::table7(), SynthesisOptions::Form::real_only);
+  expect_exact(file, testing::table7(), SynthesisOptions::Form::complex_only);
+}
+
+TEST(Exactness, RandomDampedNonSymmetricComponents) {
+  for (unsigned seed : {1u, 2u, 3u, 4u, 5u}) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    std::mt19937 rng(seed);
+    const auto body = testing::random_component(rng, 7.0, 0, 3, 2);
+    const auto truck = testing::random_component(rng, 3.25, 2, 0, 4);
+    const deck::Segment3 syn = testing::random_constraints(rng, body, truck);
+    deck::Origins origins;
+    diag::Sink sink;
+    const std::vector<ComponentData> file = {
+        compute_component_modes(truck.component, origins, sink),
+        compute_component_modes(body.component, origins, sink)};
+    expect_exact(file, syn, SynthesisOptions::Form::automatic);
+    expect_exact(file, syn, SynthesisOptions::Form::complex_only);
+  }
+}
+
+TEST(Exactness, TruncationChangesTheRootsButKeepsThemAccurate) {
+  // Six of twelve truck modes: not the direct roots any more (that is the point of
+  // Table 9), yet every root solves its own synthesized problem.
+  deck::Origins origins;
+  diag::Sink sink;
+  const std::vector<ComponentData> file = {compute_component_modes(testing::truck(), origins, sink),
+                                           compute_component_modes(testing::body(), origins, sink)};
+  const auto edited = edit_modes(file, testing::table9_edit(), origins, sink);
+  const SynthesisResult r = synthesize(edited, testing::table7(), origins, sink);
+  const auto direct = direct_coupled_roots(file, testing::table7(), origins, sink);
+  EXPECT_EQ(direct.size(), 28u);
+  EXPECT_EQ(r.roots.size(), 16u);
+  EXPECT_GT(worst_match(lambdas(r), direct), 1e-6);
+}
+
+}  // namespace
+}  // namespace dynalist::numeric
