@@ -1,0 +1,104 @@
+// The dggev / zggev solver classes and the two root orders.
+#include <gtest/gtest.h>
+
+#include <random>
+#include <stdexcept>
+
+#include "numeric/generalized_eigen.hpp"
+#include "numeric/root_order.hpp"
+
+namespace dynalist::numeric {
+namespace {
+
+TEST(RealSolver, DiagonalPencil) {
+  RealGeneralizedEigenSolver s;
+  MatrixXd a = VectorXd::LinSpaced(3, 1.0, 3.0).asDiagonal();
+  ASSERT_EQ(s.compute(a, MatrixXd::Identity(3, 3)), EigenStatus::ok);
+  std::vector<double> re;
+  for (int j = 0; j < 3; ++j) re.push_back(s.eigenvalues()(j).real());
+  std::sort(re.begin(), re.end());
+  EXPECT_NEAR(re[0], 1.0, 1e-15);
+  EXPECT_NEAR(re[2], 3.0, 1e-15);
+  EXPECT_EQ(s.infinite_count(), 0);
+}
+
+TEST(RealSolver, ComplexPairIsUnpackedIntoExactConjugates) {
+  RealGeneralizedEigenSolver s;
+  MatrixXd a(2, 2);
+  a << 1.0, 2.0, -3.0, 1.0;
+  ASSERT_EQ(s.compute(a, MatrixXd::Identity(2, 2)), EigenStatus::ok);
+  ASSERT_TRUE(s.pair_start(0));
+  EXPECT_EQ(s.eigenvalues()(1), std::conj(s.eigenvalues()(0)));
+  EXPECT_NEAR(std::abs(s.eigenvalues()(0).imag()), std::sqrt(6.0), 1e-14);
+  const MatrixXcd v = s.eigenvectors();
+  EXPECT_EQ(v.col(1), v.col(0).conjugate());
+  for (int j = 0; j < 2; ++j) {
+    const VectorXcd r = a.cast<cdouble>() * v.col(j) - s.eigenvalues()(j) * v.col(j);
+    EXPECT_LT(r.norm(), 1e-14);
+  }
+}
+
+TEST(RealSolver, SingularBGivesAnInfiniteEigenvalue) {
+  RealGeneralizedEigenSolver s;
+  MatrixXd b = MatrixXd::Identity(3, 3);
+  b(2, 2) = 0.0;
+  MatrixXd a = MatrixXd::Identity(3, 3);
+  a(0, 1) = 0.5;
+  ASSERT_EQ(s.compute(a, b, false), EigenStatus::ok);
+  EXPECT_EQ(s.infinite_count(), 1);
+  EXPECT_TRUE(s.infinite()[2] || s.infinite()[1] || s.infinite()[0]);
+  EXPECT_THROW((void)s.eigenvectors(), std::logic_error);  // not requested
+}
+
+TEST(RealSolver, Misuse) {
+  RealGeneralizedEigenSolver s;
+  EXPECT_THROW((void)s.eigenvalues(), std::logic_error);
+  EXPECT_THROW(s.compute(MatrixXd::Zero(2, 3), MatrixXd::Zero(2, 3)), std::invalid_argument);
+  EXPECT_THROW(s.compute(MatrixXd::Zero(2, 2), MatrixXd::Zero(3, 3)), std::invalid_argument);
+}
+
+TEST(ComplexSolver, RandomPencilResiduals) {
+  std::mt19937 rng(7);
+  std::normal_distribution<double> n01;
+  const int n = 9;
+  MatrixXcd a(n, n), b(n, n);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) a(i, j) = {n01(rng), n01(rng)}, b(i, j) = {n01(rng), n01(rng)};
+  ComplexGeneralizedEigenSolver s;
+  for (int repeat = 0; repeat < 2; ++repeat) {  // the second solve reuses the workspace
+    ASSERT_EQ(s.compute(a, b), EigenStatus::ok);
+    EXPECT_EQ(s.infinite_count(), 0);
+    for (int j = 0; j < n; ++j) {
+      const auto v = s.eigenvectors().col(j);
+      const VectorXcd r = a * v - s.eigenvalues()(j) * (b * v);
+      EXPECT_LT(r.norm() / (a.norm() + std::abs(s.eigenvalues()(j)) * b.norm()), 1e-13);
+    }
+  }
+  EXPECT_THROW(s.compute(MatrixXcd::Zero(2, 3), MatrixXcd::Zero(2, 3)), std::invalid_argument);
+}
+
+TEST(RootOrder, ModeOrderAscendingNegativeImaginaryFirst) {
+  const std::vector<cdouble> roots = {{-1, 5}, {-1, -5}, {-0.5, 0}, {-3, 4}, {-3, -4}, {2, 0}};
+  // moduli: 5.099, 5.099, 0.5, 5, 5, 2
+  const std::vector<int> order = mode_order(roots);
+  EXPECT_EQ(order, (std::vector<int>{2, 5, 4, 3, 1, 0}));
+}
+
+TEST(RootOrder, ModeOrderTreatsNearlyEqualModuliAsEqual) {
+  const std::vector<cdouble> roots = {{-1, 5 * (1 + 1e-13)}, {-1, -5}};
+  EXPECT_EQ(mode_order(roots), (std::vector<int>{1, 0}));
+}
+
+TEST(RootOrder, PrintOrderDescendingByTenDigitModulus) {
+  // The last two differ in |z| beyond the 10th digit: equal, so negative imaginary first.
+  const std::vector<cdouble> roots = {{-1, 2}, {-30, 40}, {-3, -4}, {-3, 4.0000000000001}};
+  EXPECT_EQ(print_order(roots), (std::vector<int>{1, 2, 3, 0}));
+  EXPECT_EQ(modulus_key({3, 4}), 5.0);
+  std::vector<cdouble> sorted = roots;
+  sort_print_order(sorted);
+  EXPECT_EQ(sorted[0], cdouble(-30, 40));
+  EXPECT_EQ(sorted[1], cdouble(-3, -4));
+}
+
+}  // namespace
+}  // namespace dynalist::numeric
