@@ -1,0 +1,246 @@
+#include "hunt/plot.hpp"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+#include "hunt/modes.hpp"
+
+namespace dynalist::hunt {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string num(double x, const char* fmt = "%.10g") {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, fmt, x);
+  return buf;
+}
+
+// gnuplot double-quoted string: escape backslash and quote.
+std::string quoted(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+// A nice step of about span/n: 1, 2 or 5 times a power of ten.
+double nice_step(double span, int n) {
+  const double raw = span / n;
+  const double p = std::pow(10.0, std::floor(std::log10(raw)));
+  for (double m : {1.0, 2.0, 5.0, 10.0}) {
+    if (m * p >= raw) return m * p;
+  }
+  return 10 * p;
+}
+
+// The damping ratio range: the modes near the stability boundary are what the plot is for,
+// so heavily damped modes are clipped at the bottom (they leave the panel downwards) while
+// every positive value stays visible.
+std::pair<double, double> damping_range(const HuntResult& r) {
+  double lo = 0, hi = 0;
+  for (const auto& t : r.tracks) {
+    for (const auto& p : t.points) {
+      if (auto z = damping_ratio_report(p.sample.lambda)) {
+        lo = std::min(lo, *z);
+        hi = std::max(hi, *z);
+      }
+    }
+  }
+  lo = std::max(lo, -0.5);
+  hi = std::max(hi, 0.1 * std::abs(lo));
+  const double step = nice_step(hi - lo, 8);
+  return {std::floor(lo / step) * step, std::ceil(hi / step + 0.3) * step};
+}
+
+}  // namespace
+
+PlotFiles make_plot(const HuntResult& r, const std::string& image_path) {
+  const fs::path image(image_path);
+  const std::string ext = image.extension().string();
+  if (ext != ".png" && ext != ".svg") {
+    throw std::invalid_argument("the plot must be a .png or an .svg file: " + image_path);
+  }
+  PlotFiles p;
+  p.image_path = image_path;
+  fs::path base = image;
+  base.replace_extension();
+  p.script_path = base.string() + ".gp";
+  p.data_path = base.string() + ".dat";
+  const std::string image_name = image.filename().string();
+  const std::string data_name = fs::path(p.data_path).filename().string();
+
+  // ---- data: one block per mode (gnuplot `index`), NaN where a root is real ----
+  std::ostringstream d;
+  d << "# Hunting analysis of " << r.vehicle_name << ", written by dynalist hunt\n"
+    << "# columns: speed_ft_s damping_ratio_report(sigma/|omega|) frequency_hz speed_mph\n"
+    << "# one block per tracked mode (two blank lines apart); NaN: real root (no frequency)\n";
+  for (std::size_t t = 0; t < r.tracks.size(); ++t) {
+    if (t) d << "\n\n";
+    d << "# mode " << t + 1 << ": " << r.labels[t] << "\n";
+    for (const auto& pt : r.tracks[t].points) {
+      const double v = r.speeds.at(static_cast<std::size_t>(pt.speed_index));
+      const auto z = damping_ratio_report(pt.sample.lambda);
+      d << num(v) << ' ' << (z ? num(*z) : "NaN") << ' '
+        << (z ? num(frequency_hz(pt.sample.lambda)) : "NaN") << ' ' << num(v * mph_per_ft_per_s)
+        << '\n';
+    }
+  }
+  p.data = d.str();
+
+  // ---- script ----
+  const double v0 = r.speeds.empty() ? 0 : r.speeds.front();
+  const double v1 = r.speeds.empty() ? 1 : std::max(r.speeds.back(), v0 + 1e-6);
+  const auto [zlo, zhi] = damping_range(r);
+  double fmax = 0;
+  for (const auto& t : r.tracks) {
+    for (const auto& pt : t.points) fmax = std::max(fmax, frequency_hz(pt.sample.lambda));
+  }
+  const double fstep = nice_step(std::max(fmax, 1e-3), 6);
+  const double ftop = (std::floor(fmax / fstep) + 1) * fstep;
+  const Crossing* crit = critical_speed(r.crossings);
+
+  std::ostringstream s;
+  s << "# Figure 8 of the DYNALIST report (hunting plot), written by dynalist hunt.\n"
+    << "# Render: gnuplot " << fs::path(p.script_path).filename().string()
+    << "   (in this directory)\n";
+  if (ext == ".png") {
+    s << "set terminal pngcairo size 1500,1050 enhanced font 'Sans,12' linewidth 1.5\n";
+  } else {
+    s << "set terminal svg size 1500,1050 dynamic enhanced font 'Sans,12' linewidth 1.5\n";
+  }
+  s << "set output " << quoted(image_name) << "\n"
+    << "set encoding utf8\n"
+    << "set multiplot title "
+    << quoted("Hunting plot: " + r.vehicle_name + " (" + std::to_string(r.truck_modes_kept) +
+              " modes kept per truck)")
+    << " font 'Sans,15'\n"
+    << "set lmargin at screen 0.08\n"
+    << "set rmargin at screen 0.70\n"
+    << "set grid xtics ytics lc rgb '#d0d0d0' lw 0.7\n"
+    << "set xrange [" << num(v0) << ":" << num(v1) << "]\n"
+    << "set key at screen 0.72, screen 0.90 left top vertical Left reverse spacing 1.25 "
+       "samplen 3 box opaque font 'Sans,11' title 'Modes (dominant coordinate)'\n";
+  // a distinct colour and dash for each mode, cycling through 10 colours x 2 dashes
+  const char* colours[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd",
+                           "#8c564b", "#e377c2", "#17becf", "#bcbd22", "#404040"};
+  for (std::size_t t = 0; t < r.tracks.size(); ++t) {
+    s << "set linetype " << t + 1 << " lc rgb '" << colours[t % 10] << "' lw 2 dt "
+      << (t / 10 % 2 ? 2 : 1) << "\n";
+  }
+  // top panel: damping ratio
+  s << "# --- top: damping ratio sigma/|omega| (the report's definition) ---\n"
+    << "set origin 0, 0.48\nset size 1, 0.47\n"
+    << "set tmargin at screen 0.90\nset bmargin at screen 0.52\n"
+    << "set ylabel 'damping ratio  {/Symbol s}/|{/Symbol w}|'\n"
+    << "set yrange [" << num(zlo) << ":" << num(zhi) << "]\n"
+    << "set format x ''\nunset xlabel\n"
+    << "set x2tics\nset link x2 via x*3600.0/5280.0 inverse x*5280.0/3600.0\n"
+    << "set x2label 'speed (mph)'\n"
+    << "set arrow 1 from graph 0, first 0 to graph 1, first 0 nohead lc rgb 'black' lw 1.5\n"
+    << "set label 1 'stable (decaying)' at graph 0.01, first " << num(zlo * 0.05)
+    << " left font 'Sans,10' tc rgb '#606060'\n"
+    << "set label 2 'unstable (hunting)' at graph 0.01, first " << num(std::abs(zlo) * 0.05)
+    << " left font 'Sans,10' tc rgb '#606060'\n";
+  if (crit) {
+    const std::string text = "critical speed " + num(crit->speed, "%.1f") + " ft/s (" +
+                             num(crit->speed * mph_per_ft_per_s, "%.1f") + " mph)\\n" +
+                             r.labels[static_cast<std::size_t>(crit->track)] + ", " +
+                             num(crit->frequency_hz, "%.2f") + " Hz";
+    s << "set arrow 2 from first " << num(crit->speed) << ", graph 0 to first " << num(crit->speed)
+      << ", graph 1 nohead dt 2 lc rgb 'black' lw 1.2\n"
+      << "set object 1 circle at first " << num(crit->speed)
+      << ", first 0 size screen 0.006 fs solid fc rgb 'black' front\n"
+      << "set label 3 " << quoted(text) << " at first " << num(crit->speed)
+      << ", graph 0.93 offset 1,0 left front font 'Sans,11' boxed\n"
+      << "set style textbox opaque noborder\n";
+  }
+  s << "plot ";
+  for (std::size_t t = 0; t < r.tracks.size(); ++t) {
+    if (t) s << ", \\\n     ";
+    s << quoted(data_name) << " index " << t << " using 1:2 with lines lt " << t + 1 << " title "
+      << quoted(std::to_string(t + 1) + "  " + r.labels[t]);
+  }
+  if (r.tracks.empty()) s << "NaN notitle";
+  s << "\n";
+  // bottom panel: frequency
+  s << "# --- bottom: frequency ---\n"
+    << "unset x2tics\nunset x2label\nunset label 1\nunset label 2\nunset label 3\n"
+    << "unset arrow 1\nunset object 1\nunset key\n"
+    << "set tmargin at screen 0.48\nset bmargin at screen 0.08\n"
+    << "set format x '%g'\nset xlabel 'speed (ft/s)'\n"
+    << "set ylabel 'frequency (Hz)'\n"
+    << "set yrange [0:" << num(ftop) << "]\n";
+  if (crit) {
+    s << "set object 2 circle at first " << num(crit->speed) << ", first "
+      << num(crit->frequency_hz) << " size screen 0.006 fs solid fc rgb 'black' front\n";
+  }
+  s << "plot ";
+  for (std::size_t t = 0; t < r.tracks.size(); ++t) {
+    if (t) s << ", \\\n     ";
+    s << quoted(data_name) << " index " << t << " using 1:3 with lines lt " << t + 1 << " notitle";
+  }
+  if (r.tracks.empty()) s << "NaN notitle";
+  s << "\nunset multiplot\n";
+  p.script = s.str();
+  return p;
+}
+
+bool write_plot_files(const PlotFiles& p, std::string& why) {
+  for (auto [path, text] : {std::pair{&p.script_path, &p.script}, {&p.data_path, &p.data}}) {
+    std::ofstream out(*path, std::ios::binary);
+    out << *text;
+    out.close();
+    if (!out) {
+      why = "cannot write " + *path;
+      return false;
+    }
+  }
+  return true;
+}
+
+RenderStatus render_plot(const PlotFiles& p, std::string& why) {
+  fs::path dir = fs::path(p.script_path).parent_path();
+  if (dir.empty()) dir = ".";
+  const std::string script = fs::path(p.script_path).filename().string();
+  const pid_t pid = fork();
+  if (pid < 0) {
+    why = std::string("cannot start gnuplot: ") + std::strerror(errno);
+    return RenderStatus::gnuplot_failed;
+  }
+  if (pid == 0) {
+    if (chdir(dir.c_str()) != 0) _exit(126);
+    execlp("gnuplot", "gnuplot", script.c_str(), static_cast<char*>(nullptr));
+    _exit(127);  // exec failed: no gnuplot on PATH
+  }
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) {
+      why = "lost the gnuplot process";
+      return RenderStatus::gnuplot_failed;
+    }
+  }
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return RenderStatus::rendered;
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 127) {
+    why = "gnuplot is not installed (not on PATH)";
+    return RenderStatus::gnuplot_missing;
+  }
+  why = "gnuplot failed on " + p.script_path;
+  return RenderStatus::gnuplot_failed;
+}
+
+}  // namespace dynalist::hunt

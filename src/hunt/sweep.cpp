@@ -1,0 +1,110 @@
+#include "hunt/sweep.hpp"
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <mutex>
+#include <stdexcept>
+#include <thread>
+
+#include "diag/diagnostic.hpp"
+#include "numeric/segments.hpp"
+
+namespace dynalist::hunt {
+
+VehicleModel::VehicleModel(Vehicle vehicle, int keep)
+    : vehicle_(std::move(vehicle)),
+      keep_(keep < 0 ? truck_free_modes : keep),
+      edit_(build_edit(keep)),
+      synthesis_(build_synthesis(vehicle_)) {
+  diag::Sink sink;
+  body_ = numeric::compute_component_modes(build_body(vehicle_), deck::Origins{}, sink);
+}
+
+numeric::SynthesisResult VehicleModel::synthesize(double speed) const {
+  diag::Sink sink;
+  const deck::Origins none;
+  std::vector<numeric::ComponentData> file;
+  file.reserve(2);
+  file.push_back(numeric::compute_component_modes(build_truck(vehicle_, speed), none, sink));
+  file.push_back(body_);
+  const auto edited = numeric::edit_modes(file, edit_, none, sink);
+  return numeric::synthesize(edited, synthesis_, none, sink);
+}
+
+std::vector<ModeSample> hunting_modes(const numeric::SynthesisResult& r) {
+  std::vector<ModeSample> out;
+  for (const auto& root : r.roots) {
+    // The real form gives exact conjugates and exactly real roots; the complex one leaves
+    // rounding-level imaginary parts on real roots: those count as real.
+    const double im = root.lambda.imag();
+    const bool real = std::abs(im) <= 1e-12 * std::abs(root.lambda);
+    if (!real && im < 0) continue;
+    ModeSample m;
+    m.lambda = real ? cdouble(root.lambda.real(), 0.0) : root.lambda;
+    m.shape = root.eigenvector;
+    m.dominant = root.dominant;
+    out.push_back(std::move(m));
+  }
+  return out;
+}
+
+std::vector<ModeSample> VehicleModel::solve(double speed) const {
+  return hunting_modes(synthesize(speed));
+}
+
+std::vector<SpeedModes> run_sweep(const VehicleModel& model, const std::vector<double>& speeds,
+                                  int threads, const SweepProgress& progress) {
+  const std::size_t n = speeds.size();
+  std::vector<SpeedModes> out(n);
+  if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const std::size_t workers =
+      std::min<std::size_t>(static_cast<std::size_t>(threads), std::max<std::size_t>(n, 1));
+  std::atomic<std::size_t> next{0}, done{0};
+  std::atomic<bool> failed{false};
+  std::exception_ptr error;
+  std::mutex error_mutex;
+  auto work = [&] {
+    for (;;) {
+      const std::size_t k = next.fetch_add(1);
+      if (k >= n || failed.load()) return;
+      try {
+        out[k] = SpeedModes{speeds[k], model.solve(speeds[k])};
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(error_mutex);
+        if (!error) error = std::current_exception();
+        failed = true;
+        return;
+      }
+      done.fetch_add(1);
+    }
+  };
+  std::vector<std::thread> pool;
+  for (std::size_t t = 0; t < workers; ++t) pool.emplace_back(work);
+  if (progress) {
+    while (done.load() < n && !failed.load()) {
+      progress(done.load(), n);
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+  }
+  for (auto& t : pool) t.join();
+  if (error) std::rethrow_exception(error);
+  if (progress) progress(n, n);
+  return out;
+}
+
+std::vector<double> speed_grid(double from, double to, double step) {
+  if (!(step > 0) || !std::isfinite(from) || !std::isfinite(to) || !std::isfinite(step)) {
+    throw std::invalid_argument("speed_grid: need finite FROM, TO and STEP > 0");
+  }
+  std::vector<double> v;
+  const double count = std::floor((to - from) / step + 1e-9);
+  if (count < 0) return v;
+  if (count > 1e7) throw std::invalid_argument("speed_grid: more than 10 million speeds");
+  const auto n = static_cast<long long>(count);
+  for (long long k = 0; k <= n; ++k) v.push_back(from + static_cast<double>(k) * step);
+  return v;
+}
+
+}  // namespace dynalist::hunt
