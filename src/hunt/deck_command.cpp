@@ -1,0 +1,46 @@
+// `dynalist deck VEHICLE.json --speed V -o DECK`: the card deck a 1974 engineer would have
+// punched for the vehicle at one speed (built by build_run, punched by json::run_to_deck).
+#include <cmath>
+#include <fstream>
+#include <ostream>
+
+#include "diag/diagnostic.hpp"
+#include "hunt/hunt.hpp"
+#include "hunt/vehicle_file.hpp"
+#include "json/model_json.hpp"
+
+namespace dynalist::hunt {
+
+int run_deck_from_vehicle(const DeckFromVehicleOptions& o, std::ostream& err) {
+  diag::Sink sink;
+  try {
+    const diag::SourceRef cli{"dynalist deck", 0, 0, {}};
+    if (!(o.speed > 0) || !std::isfinite(o.speed)) {
+      sink.error(cli, "--speed must be a positive speed in ft/s (the creep damping is 2f/V)");
+    }
+    if (o.keep < 1 || o.keep > truck_free_modes) {
+      sink.error(cli, "--keep: a truck has 12 modes: keep 1 to 12 of them");
+    }
+    const Vehicle v = read_vehicle_file(o.vehicle_path, sink);
+    sink.throw_if_errors();
+    const std::string text = json::run_to_deck(build_run(v, o.speed, o.keep, o.vehicle_path));
+    std::ofstream out(o.out, std::ios::binary);
+    out << text;
+    out.close();
+    if (!out) {
+      sink.error({o.out, 0, 0, {}}, "cannot write the deck");
+      sink.throw_if_errors();
+    }
+    diag::print(err, sink.all());
+    return 0;
+  } catch (const diag::InputError&) {
+    diag::print(err, sink.all());
+    return 2;
+  } catch (const std::exception& e) {
+    diag::print(err, sink.all());
+    err << "dynalist deck: internal error: " << e.what() << '\n';
+    return 1;
+  }
+}
+
+}  // namespace dynalist::hunt
