@@ -28,11 +28,16 @@ void print_banner(Printer& p, const std::string& title, const std::string& versi
   p.new_page(kStars);  // (1H1,100(1H*))
   print_boxed(p, "DYNALIST  -  COMPLEX MODES OF DAMPED LINEAR SYSTEMS BY COMPONENT MODE SYNTHESIS");
   print_boxed(p, "RAIL VEHICLE LATERAL DYNAMICS.  A RE-CREATION OF THE 1974 CDC 6600 PROGRAM.");
-  print_boxed(p, "VERSION  " + upper_printable(version));  // (1H ,3H*  ,9HVERSION  ,A)
-  print_boxed(p, "DATE     " + upper_printable(date));     // (1H ,3H*  ,9HDATE     ,A)
+  // (1H ,3H*  ,9HVERSION  ,A) and (1H ,3H*  ,9HDATE     ,A)
+  print_boxed(p, "VERSION  " + upper_printable(version).substr(0, kMessageWidth));
+  print_boxed(p, "DATE     " + upper_printable(date).substr(0, kMessageWidth));
   p.single(kStars);
-  p.skip("TITLE  " +
-         (title.empty() ? std::string("(NO TITLE CARD)") : printable(title)));  // (1H0,7HTITLE  ,A)
+  // (1H0,7HTITLE  ,A): a title longer than a line (JSON input has no card width) wraps
+  const std::vector<std::string> lines =
+      wrap(title.empty() ? std::string("(NO TITLE CARD)") : printable(title), kMessageWidth);
+  for (std::size_t k = 0; k < lines.size(); ++k) {
+    p.line(k == 0 ? '0' : ' ', (k == 0 ? "TITLE  " : "       ") + lines[k]);
+  }
 }
 
 void print_deck_echo(Printer& p, const std::vector<std::string>& card_images) {
@@ -77,7 +82,9 @@ void print_dayfile(Printer& p, const deck::JobDeck& job, double cpu_seconds, lon
   p.new_page("DAYFILE");  // (1H1,7HDAYFILE)
   p.skip("");
   for (const deck::ControlCard& card : job.control_cards) {
-    p.single(kStamp + upper_printable(card.text));  // (1H ,9A1,A)
+    for (const std::string& part : wrap(upper_printable(card.text), kMessageWidth)) {
+      p.single(kStamp + part);  // (1H ,9A1,A)
+    }
   }
   if (job.control_cards.empty())
     p.single(std::string(kStamp) + "DYNALIST INPUT ONLY, NO CONTROL CARDS.");

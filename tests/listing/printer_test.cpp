@@ -6,7 +6,7 @@
 #include <sstream>
 #include <string>
 
-#include "listing/tables.hpp"
+#include "listing/blocks.hpp"
 #include "report_fixture.hpp"
 
 namespace dynalist::listing {
@@ -63,10 +63,27 @@ TEST(Printer, ValidLineRule) {
 // Every line of every block obeys the conventions.
 TEST(Printer, EveryBlockLineIsValid) {
   Printer p;
-  print_component(p, testing::truck_component());
+  print_banner(p, std::string(200, 'T'), "dynalist 0.1.0", "74/08/01");
+  print_deck_echo(p, {"JOB,CM250000,T300,P2.", std::string(120, 'X'), "\tTAB\r"});
+  const deck::Component truck = testing::truck_component();
+  print_component(p, truck);
+  numeric::ComponentData data;
+  data.name = truck.comnam;
+  data.eigenvalues = {{-1.0, -2.0}, {-1.0, 2.0}};
+  data.eigenvectors = numeric::ComplexMatrix(12, 2);
+  print_component_intermediate(p, truck, data);
+  print_segment1_summary(p, data, true);
   print_component(p, testing::body_component());
+  print_segment2_summary(p, {data});
   print_synthesis_input(p, testing::table7_segment3());
-  print_results(p, testing::table9_result());
+  numeric::SynthesisResult result = testing::table9_result();
+  result.a_complex = numeric::ComplexMatrix(16, 16);
+  result.b_complex = numeric::ComplexMatrix(16, 16);
+  print_segment3_summary(p, result);
+  print_synthesis_intermediate(p, result);
+  print_results(p, result);
+  print_error_block(p, 99999, std::string(500, 'E'));
+  print_dayfile(p, deck::JobDeck{}, 1e9, 1LL << 40, std::string(300, 'S') + "\nTIME LIMIT");
   std::istringstream in(p.text());
   std::string line;
   int n = 0;
