@@ -136,13 +136,20 @@ MatrixXcd times(const MatrixXcd& m, const MatrixXcd& w) {
 }
 
 // The spatial eigenvectors of all roots (columns of w, roots lambda), instance after
-// instance: u = PHI [v_nf ; Psi_v eta] / lambda, or PHI [x_nf ; Psi_x eta] where
-// from_velocity is false. All roots at once, so the work is a few matrix products.
+// instance: u = PHI [v_nf ; Psi_v eta] / lambda (the upper, "velocity" half of the state),
+// or with Rebuild::displacement u = PHI [x_nf ; Psi_x eta] (the lower half).
+//
+// Zero roots. METHOD.md says to use the displacement half there, but with its matrices an
+// eigenvector is z = [y ; lambda y] (state_form.hpp): at lambda = 0 the lower half is zero
+// and the upper half carries the shape. Since the vector is normalised afterwards, the
+// division by lambda only scales it; so a zero root simply skips the division (the upper
+// half undivided is the limit of the velocity rebuild as lambda -> 0). Where a chosen half
+// is identically zero, the other half is used.
 template <class S>
 MatrixXcd rebuild(const Coupling& cp, const Assembled<S>& sys, const MatrixXcd& w,
-                  const VectorXcd& lambda, const std::vector<bool>& from_velocity) {
+                  const VectorXcd& lambda, const std::vector<bool>& zero, bool velocity_half) {
   const int ni = sys.independent;
-  MatrixXcd u(cp.spatial_total, w.cols());
+  MatrixXcd upper(cp.spatial_total, w.cols()), lower(cp.spatial_total, w.cols());
   for (std::size_t k = 0; k < cp.instances.size(); ++k) {
     const Instance& inst = cp.instances[k];
     const auto& z = sys.basis[k];
@@ -152,12 +159,20 @@ MatrixXcd rebuild(const Coupling& cp, const Assembled<S>& sys, const MatrixXcd& 
     wl.bottomRows(m) = w.middleRows(sys.eta_offset[k], m);
     const MatrixXcd state = times(z, wl);
     const MatrixXd phi = view(inst.data->phi);
-    const MatrixXcd velocity = times(phi, MatrixXcd(state.topRows(inst.ordered)));
-    const MatrixXcd displacement = times(phi, MatrixXcd(state.bottomRows(inst.ordered)));
-    for (Eigen::Index j = 0; j < w.cols(); ++j) {
-      u.col(j).segment(inst.spatial_offset, inst.data->nj) =
-          from_velocity[static_cast<std::size_t>(j)] ? VectorXcd(velocity.col(j) / lambda(j))
-                                                     : VectorXcd(displacement.col(j));
+    upper.middleRows(inst.spatial_offset, inst.data->nj) =
+        times(phi, MatrixXcd(state.topRows(inst.ordered)));
+    lower.middleRows(inst.spatial_offset, inst.data->nj) =
+        times(phi, MatrixXcd(state.bottomRows(inst.ordered)));
+  }
+  MatrixXcd u(cp.spatial_total, w.cols());
+  for (Eigen::Index j = 0; j < w.cols(); ++j) {
+    const bool use_upper =
+        velocity_half ? upper.col(j).squaredNorm() > 0.0 : !(lower.col(j).squaredNorm() > 0.0);
+    if (use_upper) {
+      u.col(j) = zero[static_cast<std::size_t>(j)] ? VectorXcd(upper.col(j))
+                                                   : VectorXcd(upper.col(j) / lambda(j));
+    } else {
+      u.col(j) = lower.col(j);
     }
   }
   return u;
@@ -211,20 +226,19 @@ void solve_and_fill(const Coupling& cp, const Assembled<S>& sys, const Synthesis
   const auto count = static_cast<Eigen::Index>(order.size());
   VectorXcd lambda(count);
   MatrixXcd w(sys.a.rows(), count);
-  std::vector<bool> from_velocity(order.size());
+  std::vector<bool> zero(order.size());
   {
     const MatrixXcd& all = solver.eigenvectors();
     for (Eigen::Index j = 0; j < count; ++j) {
       const auto src = static_cast<std::size_t>(order[static_cast<std::size_t>(j)]);
       lambda(j) = finite[src];
       w.col(j) = scale.asDiagonal() * all.col(column[src]);
-      // A zero root (rigid body) has no velocity: rebuild it from displacements.
-      const bool zero = std::abs(lambda(j)) <= 1e-10 * largest;
-      from_velocity[static_cast<std::size_t>(j)] =
-          options.rebuild == SynthesisOptions::Rebuild::velocity && !zero;
+      // A zero root (rigid body, at rounding level of the largest): see rebuild().
+      zero[static_cast<std::size_t>(j)] = std::abs(lambda(j)) <= 1e-10 * largest;
     }
   }
-  const MatrixXcd u = rebuild(cp, sys, w, lambda, from_velocity);
+  const MatrixXcd u =
+      rebuild(cp, sys, w, lambda, zero, options.rebuild == SynthesisOptions::Rebuild::velocity);
   const MatrixXcd aw = times(sys.a, w), bw = times(sys.b, w);
   const double norm_a = sys.a.norm(), norm_b = sys.b.norm();
   result.roots.reserve(order.size());

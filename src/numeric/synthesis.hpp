@@ -14,7 +14,7 @@ struct SynthesisOptions {
     real_only,     // the real basis; std::invalid_argument if some pair is not whole
   };
   enum class Rebuild {
-    velocity,      // u = PHI [v_nf ; Psi_v eta] / lambda (METHOD.md; zero roots: displacement)
+    velocity,  // u = PHI [v_nf ; Psi_v eta] / lambda (METHOD.md; see segment3.cpp for zero roots)
     displacement,  // u = PHI [x_nf ; Psi_x eta] (for comparison only)
   };
   Form form = Form::automatic;
