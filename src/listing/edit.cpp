@@ -2,6 +2,7 @@
 // this file rearranges them into the CDC field.
 #include "listing/edit.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -10,6 +11,8 @@
 
 namespace dynalist::listing {
 namespace {
+
+constexpr int kMaxFractionDigits = 60;
 
 std::size_t width_of(int w) {
   if (w <= 0) throw std::invalid_argument("edit descriptor: field width must be positive");
@@ -70,10 +73,12 @@ std::string format_f(double x, int w, int d) {
   width_of(w);
   if (d < 0) throw std::invalid_argument("format_f: d must be >= 0");
   if (!std::isfinite(x)) return special(x, w);
-  const int n = std::snprintf(nullptr, 0, "%.*f", d, x);
-  std::string text(static_cast<std::size_t>(n) + 1, '\0');
-  std::snprintf(text.data(), text.size(), "%.*f", d, x);
-  text.resize(static_cast<std::size_t>(n));
+  // std::to_chars is exactly printf("%.*f"): correctly rounded, and no truncation to guard.
+  char buf[400];  // 309 integer digits of DBL_MAX, the point, at most kMaxFractionDigits
+  if (d > kMaxFractionDigits) throw std::invalid_argument("format_f: d too large");
+  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, x, std::chars_format::fixed, d);
+  if (ec != std::errc{}) throw std::invalid_argument("format_f: value does not convert");
+  std::string text(buf, end);
   if (text.front() == '-' && text.find_first_of("123456789") == std::string::npos) {
     text.erase(0, 1);  // "-0.00": no minus on a value that prints as zero
   }
