@@ -4,6 +4,7 @@
 
 #include "json/model_json.hpp"
 #include "json/number_text.hpp"
+#include "json/pretty_json.hpp"
 
 namespace dynalist::json {
 
@@ -106,7 +107,7 @@ std::string run_to_json(const deck::Run& run) {
   ojson steps = ojson::array();
   for (const auto& s : run.steps) steps.push_back(step_json(s));
   j["steps"] = std::move(steps);
-  return j.dump(2) + "\n";
+  return detail::pretty(j);
 }
 
 }  // namespace dynalist::json

@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "json/number_text.hpp"
+#include "json/pretty_json.hpp"
 
 namespace dynalist::json {
 
@@ -80,7 +81,7 @@ std::string results_to_json(const std::vector<numeric::SynthesisResult>& results
   doc["format"] = "dynalist-results";
   doc["version"] = 1;
   doc["syntheses"] = std::move(syntheses);
-  return doc.dump(2) + "\n";
+  return detail::pretty(doc);
 }
 
 }  // namespace dynalist::json
