@@ -56,7 +56,8 @@ Segment2 build_edit(const namelist::Group& editt, card::Reporter& report, Origin
                                        : origins.of("NMODE2", i + 1);
         report.error(at, "MODES(" + std::to_string(k + 1) + "," + std::to_string(i + 1) + ")" +
                              (mode == 0 ? " is not given"
-                                        : "=" + std::to_string(mode) + " is not a mode number") +
+                                        : std::string("=").append(std::to_string(mode)) +
+                                              " is not a mode number") +
                              ": NMODE2(" + std::to_string(i + 1) + ")=" + std::to_string(kept) +
                              " modes are kept of component " + std::to_string(i + 1));
       }

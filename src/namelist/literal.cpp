@@ -50,9 +50,18 @@ bool has_nonzero_digit(std::string_view s) {
 
 }  // namespace
 
+std::string quoted(std::string_view text) {
+  std::string out;
+  out.reserve(text.size() + 2);
+  out.push_back('\'');
+  out.append(text);
+  out.push_back('\'');
+  return out;
+}
+
 LiteralResult parse_literal(std::string_view text) {
   LiteralResult r;
-  const std::string quoted = "'" + std::string(text) + "'";
+  const std::string quoted = namelist::quoted(text);
   bool real = false;
   if (!scan(text, real)) {
     std::string_view body = text;

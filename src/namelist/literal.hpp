@@ -34,4 +34,8 @@ struct LiteralResult {
 
 LiteralResult parse_literal(std::string_view text);
 
+// 'text' in quotes, for messages. (Built by appending: g++ 12 at -O2 gives a false
+// -Wrestrict on "'" + std::string(...), GCC bug 105329.)
+std::string quoted(std::string_view text);
+
 }  // namespace dynalist::namelist

@@ -84,8 +84,8 @@ class Driver {
   void outside_group() {
     const std::size_t start = pos_;
     if (text_[pos_] != '$') {
-      report_.error(at(start), "'" + std::string(name_or_char(start)) +
-                                   "' outside a NAMELIST group (a group starts with " +
+      report_.error(at(start), quoted(name_or_char(start)) +
+                                   " outside a NAMELIST group (a group starts with " +
                                    group_list() + ")");
       skip_to_dollar();
       return;
@@ -181,7 +181,7 @@ class Driver {
     std::size_t q = p;
     while (q < text_.size() && q < p + 12 && text_[q] != ' ' && text_[q] != '\n' && text_[q] != ',')
       ++q;
-    return "'" + std::string(text_.substr(p, std::max<std::size_t>(q - p, 1))) + "'";
+    return quoted(text_.substr(p, std::max<std::size_t>(q - p, 1)));
   }
 
   // After an error: go on at the next item (a NAME= or NAME( after a delimiter) or at the
