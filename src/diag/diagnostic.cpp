@@ -33,22 +33,19 @@ static const char* severity_name(Severity s) {
 }
 
 std::string format(const Diagnostic& d) {
+  // Built with append() only: GCC 12's -Wrestrict misfires on chains of string operator+.
   std::string out = d.where.file.empty() ? std::string("dynalist") : d.where.file;
   if (!d.where.json_path.empty()) {
-    out += ":" + d.where.json_path;
+    out.append(":").append(d.where.json_path);
   } else if (d.where.card > 0) {
-    out += ":" + std::to_string(d.where.card);
-    if (d.where.column > 0) out += ":" + std::to_string(d.where.column);
+    out.append(":").append(std::to_string(d.where.card));
+    if (d.where.column > 0) out.append(":").append(std::to_string(d.where.column));
   }
-  out += ": ";
-  out += severity_name(d.severity);
-  out += ": ";
-  out += d.message;
-  out += '\n';
+  out.append(": ").append(severity_name(d.severity)).append(": ").append(d.message).append("\n");
   if (!d.card_image.empty()) {
-    out += "  " + d.card_image + '\n';
+    out.append("  ").append(d.card_image).append("\n");
     if (d.where.column > 0) {
-      out += "  " + std::string(static_cast<std::size_t>(d.where.column - 1), ' ') + "^\n";
+      out.append("  ").append(static_cast<std::size_t>(d.where.column - 1), ' ').append("^\n");
     }
   }
   return out;
