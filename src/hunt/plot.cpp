@@ -32,6 +32,10 @@ std::string num(double x, const char* fmt = "%.10g") {
 std::string quoted(const std::string& s) {
   std::string out = "\"";
   for (char c : s) {
+    if (c == '\n') {
+      out += "\\n";
+      continue;
+    }
     if (c == '"' || c == '\\') out += '\\';
     out += c;
   }
@@ -103,6 +107,16 @@ PlotFiles make_plot(const HuntResult& r, const std::string& image_path) {
   p.data = d.str();
 
   // ---- script ----
+  // Only oscillatory modes are drawn: a real root has no frequency and no ratio sigma/|omega|.
+  std::vector<std::size_t> drawn;
+  for (std::size_t t = 0; t < r.tracks.size(); ++t) {
+    for (const auto& pt : r.tracks[t].points) {
+      if (damping_ratio_report(pt.sample.lambda)) {
+        drawn.push_back(t);
+        break;
+      }
+    }
+  }
   const double v0 = r.speeds.empty() ? 0 : r.speeds.front();
   const double v1 = r.speeds.empty() ? 1 : std::max(r.speeds.back(), v0 + 1e-6);
   const auto [zlo, zhi] = damping_range(r);
@@ -113,15 +127,16 @@ PlotFiles make_plot(const HuntResult& r, const std::string& image_path) {
   const double fstep = nice_step(std::max(fmax, 1e-3), 6);
   const double ftop = (std::floor(fmax / fstep) + 1) * fstep;
   const Crossing* crit = critical_speed(r.crossings);
+  const double mph0 = v0 * mph_per_ft_per_s, mph1 = v1 * mph_per_ft_per_s;
 
   std::ostringstream s;
   s << "# Figure 8 of the DYNALIST report (hunting plot), written by dynalist hunt.\n"
     << "# Render: gnuplot " << fs::path(p.script_path).filename().string()
     << "   (in this directory)\n";
   if (ext == ".png") {
-    s << "set terminal pngcairo size 1500,1050 enhanced font 'Sans,12' linewidth 1.5\n";
+    s << "set terminal pngcairo size 1600,1100 enhanced font 'Sans,12' linewidth 1.5\n";
   } else {
-    s << "set terminal svg size 1500,1050 dynamic enhanced font 'Sans,12' linewidth 1.5\n";
+    s << "set terminal svg size 1600,1100 dynamic enhanced font 'Sans,12' linewidth 1.5\n";
   }
   s << "set output " << quoted(image_name) << "\n"
     << "set encoding utf8\n"
@@ -129,72 +144,87 @@ PlotFiles make_plot(const HuntResult& r, const std::string& image_path) {
     << quoted("Hunting plot: " + r.vehicle_name + " (" + std::to_string(r.truck_modes_kept) +
               " modes kept per truck)")
     << " font 'Sans,15'\n"
-    << "set lmargin at screen 0.08\n"
-    << "set rmargin at screen 0.70\n"
+    << "set lmargin at screen 0.07\n"
+    << "set rmargin at screen 0.60\n"
     << "set grid xtics ytics lc rgb '#d0d0d0' lw 0.7\n"
     << "set xrange [" << num(v0) << ":" << num(v1) << "]\n"
-    << "set key at screen 0.72, screen 0.90 left top vertical Left reverse spacing 1.25 "
-       "samplen 3 box opaque font 'Sans,11' title 'Modes (dominant coordinate)'\n";
-  // a distinct colour and dash for each mode, cycling through 10 colours x 2 dashes
+    << "set xtics " << num(nice_step(v1 - v0, 10)) << "\n"
+    << "set key at screen 0.615, screen 0.905 left top vertical Left reverse spacing 1.1 "
+       "samplen 2.5 box opaque font 'Sans,10.5' title 'mode, dominant coordinate, frequency "
+       "range' width 1\n";
+  // a distinct colour and dash for each drawn mode, 10 colours x 2 dash patterns
   const char* colours[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd",
                            "#8c564b", "#e377c2", "#17becf", "#bcbd22", "#404040"};
-  for (std::size_t t = 0; t < r.tracks.size(); ++t) {
-    s << "set linetype " << t + 1 << " lc rgb '" << colours[t % 10] << "' lw 2 dt "
-      << (t / 10 % 2 ? 2 : 1) << "\n";
+  for (std::size_t k = 0; k < drawn.size(); ++k) {
+    s << "set linetype " << k + 1 << " lc rgb '" << colours[k % 10] << "' lw 2 dt "
+      << (k / 10 % 2 ? 2 : 1) << "\n";
   }
   // top panel: damping ratio
   s << "# --- top: damping ratio sigma/|omega| (the report's definition) ---\n"
-    << "set origin 0, 0.48\nset size 1, 0.47\n"
     << "set tmargin at screen 0.90\nset bmargin at screen 0.52\n"
     << "set ylabel 'damping ratio  {/Symbol s}/|{/Symbol w}|'\n"
     << "set yrange [" << num(zlo) << ":" << num(zhi) << "]\n"
     << "set format x ''\nunset xlabel\n"
-    << "set x2tics\nset link x2 via x*3600.0/5280.0 inverse x*5280.0/3600.0\n"
+    << "set x2range [" << num(mph0) << ":" << num(mph1) << "]\n"
+    << "set x2tics " << num(nice_step(mph1 - mph0, 10)) << " nomirror\n"
+    << "set xtics nomirror\n"
     << "set x2label 'speed (mph)'\n"
     << "set arrow 1 from graph 0, first 0 to graph 1, first 0 nohead lc rgb 'black' lw 1.5\n"
-    << "set label 1 'stable (decaying)' at graph 0.01, first " << num(zlo * 0.05)
-    << " left font 'Sans,10' tc rgb '#606060'\n"
-    << "set label 2 'unstable (hunting)' at graph 0.01, first " << num(std::abs(zlo) * 0.05)
-    << " left font 'Sans,10' tc rgb '#606060'\n";
+    << "set label 1 'unstable (hunting)' at graph 0.01, first 0 offset 0,0.7 left "
+       "font 'Sans,10' tc rgb '#505050'\n"
+    << "set label 2 'stable (decaying)' at graph 0.01, first 0 offset 0,-0.7 left "
+       "font 'Sans,10' tc rgb '#505050'\n";
   if (crit) {
     const std::string text = "critical speed " + num(crit->speed, "%.1f") + " ft/s (" +
-                             num(crit->speed * mph_per_ft_per_s, "%.1f") + " mph)\\n" +
+                             num(crit->speed * mph_per_ft_per_s, "%.1f") + " mph)\n" +
                              r.labels[static_cast<std::size_t>(crit->track)] + ", " +
                              num(crit->frequency_hz, "%.2f") + " Hz";
+    // the text goes left of the marker when the critical speed is in the right half
+    const bool right_half = crit->speed > 0.5 * (v0 + v1);
     s << "set arrow 2 from first " << num(crit->speed) << ", graph 0 to first " << num(crit->speed)
       << ", graph 1 nohead dt 2 lc rgb 'black' lw 1.2\n"
       << "set object 1 circle at first " << num(crit->speed)
-      << ", first 0 size screen 0.006 fs solid fc rgb 'black' front\n"
-      << "set label 3 " << quoted(text) << " at first " << num(crit->speed)
-      << ", graph 0.93 offset 1,0 left front font 'Sans,11' boxed\n"
-      << "set style textbox opaque noborder\n";
+      << ", first 0 size screen 0.005 fs solid fc rgb 'black' front\n"
+      << "set style textbox opaque border lc rgb '#808080'\n"
+      << "set label 3 " << quoted(text) << " at first " << num(crit->speed) << ", graph 0.92 "
+      << (right_half ? "offset -1,0 right" : "offset 1,0 left") << " front font 'Sans,11' boxed\n";
   }
   s << "plot ";
-  for (std::size_t t = 0; t < r.tracks.size(); ++t) {
-    if (t) s << ", \\\n     ";
-    s << quoted(data_name) << " index " << t << " using 1:2 with lines lt " << t + 1 << " title "
-      << quoted(std::to_string(t + 1) + "  " + r.labels[t]);
+  for (std::size_t k = 0; k < drawn.size(); ++k) {
+    const std::size_t t = drawn[k];
+    double flo = 1e300, fhi = 0;
+    for (const auto& pt : r.tracks[t].points) {
+      if (!damping_ratio_report(pt.sample.lambda)) continue;
+      flo = std::min(flo, frequency_hz(pt.sample.lambda));
+      fhi = std::max(fhi, frequency_hz(pt.sample.lambda));
+    }
+    const std::string range =
+        num(flo, flo < 10 ? "%.1f" : "%.0f") + "-" + num(fhi, fhi < 10 ? "%.1f" : "%.0f") + " Hz";
+    if (k) s << ", \\\n     ";
+    s << quoted(data_name) << " index " << t << " using 1:2 with lines lt " << k + 1 << " title "
+      << quoted(std::to_string(t + 1) + "  " + r.labels[t] + "  (" + range + ")");
   }
-  if (r.tracks.empty()) s << "NaN notitle";
+  if (drawn.empty()) s << "NaN notitle";
   s << "\n";
   // bottom panel: frequency
   s << "# --- bottom: frequency ---\n"
-    << "unset x2tics\nunset x2label\nunset label 1\nunset label 2\nunset label 3\n"
-    << "unset arrow 1\nunset object 1\nunset key\n"
+    << "unset x2tics\nunset x2label\nset xtics mirror\nunset label 1\nunset label 2\n"
+    << "unset label 3\nunset arrow 1\nunset object 1\nunset key\n"
     << "set tmargin at screen 0.48\nset bmargin at screen 0.08\n"
     << "set format x '%g'\nset xlabel 'speed (ft/s)'\n"
     << "set ylabel 'frequency (Hz)'\n"
     << "set yrange [0:" << num(ftop) << "]\n";
   if (crit) {
     s << "set object 2 circle at first " << num(crit->speed) << ", first "
-      << num(crit->frequency_hz) << " size screen 0.006 fs solid fc rgb 'black' front\n";
+      << num(crit->frequency_hz) << " size screen 0.005 fs solid fc rgb 'black' front\n";
   }
   s << "plot ";
-  for (std::size_t t = 0; t < r.tracks.size(); ++t) {
-    if (t) s << ", \\\n     ";
-    s << quoted(data_name) << " index " << t << " using 1:3 with lines lt " << t + 1 << " notitle";
+  for (std::size_t k = 0; k < drawn.size(); ++k) {
+    if (k) s << ", \\\n     ";
+    s << quoted(data_name) << " index " << drawn[k] << " using 1:3 with lines lt " << k + 1
+      << " notitle";
   }
-  if (r.tracks.empty()) s << "NaN notitle";
+  if (drawn.empty()) s << "NaN notitle";
   s << "\nunset multiplot\n";
   p.script = s.str();
   return p;
