@@ -145,6 +145,17 @@ bool RealGeneralizedEigenSolver::pair_start(int j) const {
   return alphai_(j) > 0.0 && j + 1 < n_;
 }
 
+const MatrixXd& RealGeneralizedEigenSolver::packed_eigenvectors() const {
+  check_computed();
+  if (!have_vectors_) throw std::logic_error("eigensolver: eigenvectors were not requested");
+  return vr_;
+}
+
+int RealGeneralizedEigenSolver::pair_member(int j) const {
+  check_computed();
+  return alphai_(j) > 0.0 ? 1 : alphai_(j) < 0.0 ? -1 : 0;
+}
+
 MatrixXcd RealGeneralizedEigenSolver::eigenvectors() const {
   check_computed();
   if (!have_vectors_) throw std::logic_error("eigensolver: eigenvectors were not requested");

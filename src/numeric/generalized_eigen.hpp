@@ -47,6 +47,12 @@ class RealGeneralizedEigenSolver {
   MatrixXcd eigenvectors() const;
   // j is the first member of a complex pair (alphai(j) > 0, partner j + 1).
   bool pair_start(int j) const;
+  // LAPACK's own real storage of the right eigenvectors: a complex pair j, j+1 is kept as
+  // columns (Re, Im); eigenvector j+1 is the conjugate. Products with it are half the work
+  // of products with eigenvectors().
+  const MatrixXd& packed_eigenvectors() const;
+  // 0: real eigenvalue; +1: first member of a pair; -1: second member.
+  int pair_member(int j) const;
 
   void set_infinite_tolerance(double t) { tolerance_ = t; }
 

@@ -19,6 +19,7 @@
 
 #include "numeric/coupling.hpp"
 #include "numeric/equilibrate.hpp"
+#include "numeric/gemm.hpp"
 #include "numeric/generalized_eigen.hpp"
 #include "numeric/root_order.hpp"
 #include "numeric/state_form.hpp"
@@ -124,62 +125,84 @@ Assembled<S> assemble(const Coupling& cp, const std::vector<EigenMatrix<S>>& psi
   return out;
 }
 
-// M W for a real or complex M and complex W, as real GEMMs when M is real.
-MatrixXcd times(const MatrixXd& m, const MatrixXcd& w) {
-  MatrixXcd out(m.rows(), w.cols());
-  out.real().noalias() = m * w.real();
-  out.imag().noalias() = m * w.imag();
-  return out;
+// The solver's eigenvectors in its own storage, and how to read root j out of any product
+// X = M * V: dggev keeps a complex pair as two real columns (Re, Im), zggev is complex.
+struct Packing {
+  std::vector<int> member;  // per column: 0 real, +1 first of a pair, -1 second
+};
+
+VectorXcd unpack(const MatrixXd& x, Eigen::Index j, const Packing& p) {
+  switch (p.member[static_cast<std::size_t>(j)]) {
+    case 1:
+      return x.col(j).cast<cdouble>() + cdouble(0.0, 1.0) * x.col(j + 1).cast<cdouble>();
+    case -1:
+      return x.col(j - 1).cast<cdouble>() - cdouble(0.0, 1.0) * x.col(j).cast<cdouble>();
+    default:
+      return x.col(j).cast<cdouble>();
+  }
 }
-MatrixXcd times(const MatrixXcd& m, const MatrixXcd& w) {
-  return m * w;
+VectorXcd unpack(const MatrixXcd& x, Eigen::Index j, const Packing&) {
+  return x.col(j);
 }
 
-// The spatial eigenvectors of all roots (columns of w, roots lambda), instance after
-// instance: u = PHI [v_nf ; Psi_v eta] / lambda (the upper, "velocity" half of the state),
-// or with Rebuild::displacement u = PHI [x_nf ; Psi_x eta] (the lower half).
+Packing packing_of(const RealGeneralizedEigenSolver& s) {
+  Packing p;
+  for (int j = 0; j < s.size(); ++j) p.member.push_back(s.pair_member(j));
+  return p;
+}
+Packing packing_of(const ComplexGeneralizedEigenSolver& s) {
+  return Packing{std::vector<int>(static_cast<std::size_t>(s.size()), 0)};
+}
+const MatrixXd& stored_vectors(const RealGeneralizedEigenSolver& s) {
+  return s.packed_eigenvectors();
+}
+const MatrixXcd& stored_vectors(const ComplexGeneralizedEigenSolver& s) {
+  return s.eigenvectors();
+}
+
+// The spatial coordinates of all instances from the upper and the lower half of the state,
+// for every stored eigenvector column (all at once: a few matrix products).
+template <class S>
+void spatial_halves(const Coupling& cp, const Assembled<S>& sys, const EigenMatrix<S>& v,
+                    EigenMatrix<S>& upper, EigenMatrix<S>& lower) {
+  const int ni = sys.independent;
+  upper.resize(cp.spatial_total, v.cols());
+  lower.resize(cp.spatial_total, v.cols());
+  for (std::size_t k = 0; k < cp.instances.size(); ++k) {
+    const Instance& inst = cp.instances[k];
+    const auto& z = sys.basis[k];
+    const Eigen::Index m = z.cols() - 2 * ni;
+    EigenMatrix<S> vl(z.cols(), v.cols());
+    vl.topRows(2 * ni) = v.topRows(2 * ni);
+    vl.bottomRows(m) = v.middleRows(sys.eta_offset[k], m);
+    const EigenMatrix<S> state = product(z, vl);
+    const EigenMatrix<S> phi = view(inst.data->phi).template cast<S>();
+    upper.middleRows(inst.spatial_offset, inst.data->nj) =
+        product(phi, EigenMatrix<S>(state.topRows(inst.ordered)));
+    lower.middleRows(inst.spatial_offset, inst.data->nj) =
+        product(phi, EigenMatrix<S>(state.bottomRows(inst.ordered)));
+  }
+}
+
+// One root's spatial eigenvector: u = PHI [v_nf ; Psi_v eta] / lambda (the upper,
+// "velocity" half of the state), or with Rebuild::displacement u = PHI [x_nf ; Psi_x eta]
+// (the lower half).
 //
 // Zero roots. METHOD.md says to use the displacement half there, but with its matrices an
 // eigenvector is z = [y ; lambda y] (state_form.hpp): at lambda = 0 the lower half is zero
 // and the upper half carries the shape. Since the vector is normalised afterwards, the
 // division by lambda only scales it; so a zero root simply skips the division (the upper
-// half undivided is the limit of the velocity rebuild as lambda -> 0). Where a chosen half
-// is identically zero, the other half is used.
-template <class S>
-MatrixXcd rebuild(const Coupling& cp, const Assembled<S>& sys, const MatrixXcd& w,
-                  const VectorXcd& lambda, const std::vector<bool>& zero, bool velocity_half) {
-  const int ni = sys.independent;
-  MatrixXcd upper(cp.spatial_total, w.cols()), lower(cp.spatial_total, w.cols());
-  for (std::size_t k = 0; k < cp.instances.size(); ++k) {
-    const Instance& inst = cp.instances[k];
-    const auto& z = sys.basis[k];
-    const Eigen::Index m = z.cols() - 2 * ni;
-    MatrixXcd wl(z.cols(), w.cols());
-    wl.topRows(2 * ni) = w.topRows(2 * ni);
-    wl.bottomRows(m) = w.middleRows(sys.eta_offset[k], m);
-    const MatrixXcd state = times(z, wl);
-    const MatrixXd phi = view(inst.data->phi);
-    upper.middleRows(inst.spatial_offset, inst.data->nj) =
-        times(phi, MatrixXcd(state.topRows(inst.ordered)));
-    lower.middleRows(inst.spatial_offset, inst.data->nj) =
-        times(phi, MatrixXcd(state.bottomRows(inst.ordered)));
-  }
-  MatrixXcd u(cp.spatial_total, w.cols());
-  for (Eigen::Index j = 0; j < w.cols(); ++j) {
-    const bool use_upper =
-        velocity_half ? upper.col(j).squaredNorm() > 0.0 : !(lower.col(j).squaredNorm() > 0.0);
-    if (use_upper) {
-      u.col(j) = zero[static_cast<std::size_t>(j)] ? VectorXcd(upper.col(j))
-                                                   : VectorXcd(upper.col(j) / lambda(j));
-    } else {
-      u.col(j) = lower.col(j);
-    }
-  }
-  return u;
+// half undivided is the limit of the velocity rebuild as lambda -> 0). Where the chosen
+// half is identically zero, the other half is used.
+VectorXcd rebuild(const VectorXcd& upper, const VectorXcd& lower, cdouble lambda, bool zero,
+                  bool velocity_half) {
+  const bool use_upper = velocity_half ? upper.squaredNorm() > 0.0 : !(lower.squaredNorm() > 0.0);
+  if (!use_upper) return lower;
+  return zero ? upper : VectorXcd(upper / lambda);
 }
 
 // Normalised on the component of largest modulus (the first such), set to exactly 1.
-std::vector<cdouble> normalised(const Eigen::Ref<const VectorXcd>& u, int& dominant) {
+std::vector<cdouble> normalised(const VectorXcd& u, int& dominant) {
   Eigen::Index at = 0;
   double best = -1.0;
   for (Eigen::Index i = 0; i < u.size(); ++i) {
@@ -221,33 +244,30 @@ void solve_and_fill(const Coupling& cp, const Assembled<S>& sys, const Synthesis
     column.push_back(static_cast<int>(j));
     largest = std::max(largest, std::abs(values(j)));
   }
-  // The finite roots in print order, their eigenvectors back in unscaled coordinates.
-  const std::vector<int> order = print_order(finite);
-  const auto count = static_cast<Eigen::Index>(order.size());
-  VectorXcd lambda(count);
-  MatrixXcd w(sys.a.rows(), count);
-  std::vector<bool> zero(order.size());
-  {
-    const MatrixXcd& all = solver.eigenvectors();
-    for (Eigen::Index j = 0; j < count; ++j) {
-      const auto src = static_cast<std::size_t>(order[static_cast<std::size_t>(j)]);
-      lambda(j) = finite[src];
-      w.col(j) = scale.asDiagonal() * all.col(column[src]);
-      // A zero root (rigid body, at rounding level of the largest): see rebuild().
-      zero[static_cast<std::size_t>(j)] = std::abs(lambda(j)) <= 1e-10 * largest;
-    }
-  }
-  const MatrixXcd u =
-      rebuild(cp, sys, w, lambda, zero, options.rebuild == SynthesisOptions::Rebuild::velocity);
-  const MatrixXcd aw = times(sys.a, w), bw = times(sys.b, w);
+  // Back to unscaled coordinates, still in the solver's storage; then every product once.
+  const Packing packing = packing_of(solver);
+  const EigenMatrix<S> v = scale.asDiagonal() * stored_vectors(solver);
+  const EigenMatrix<S> av = product(sys.a, v), bv = product(sys.b, v);
+  EigenMatrix<S> upper, lower;
+  spatial_halves(cp, sys, v, upper, lower);
+
   const double norm_a = sys.a.norm(), norm_b = sys.b.norm();
+  const bool velocity_half = options.rebuild == SynthesisOptions::Rebuild::velocity;
+  const std::vector<int> order = print_order(finite);
   result.roots.reserve(order.size());
-  for (Eigen::Index j = 0; j < count; ++j) {
+  for (int idx : order) {
+    const auto src = static_cast<std::size_t>(idx);
+    const Eigen::Index col = column[src];
     Root r;
-    r.lambda = lambda(j);
-    r.eigenvector = normalised(u.col(j), r.dominant);
-    const double res = (lambda(j) * aw.col(j) + bw.col(j)).norm();
-    const double denom = (std::abs(lambda(j)) * norm_a + norm_b) * w.col(j).norm();
+    r.lambda = finite[src];
+    // A zero root (rigid body, at rounding level of the largest): see rebuild().
+    const bool zero = std::abs(r.lambda) <= 1e-10 * largest;
+    r.eigenvector = normalised(rebuild(unpack(upper, col, packing), unpack(lower, col, packing),
+                                       r.lambda, zero, velocity_half),
+                               r.dominant);
+    const VectorXcd w = unpack(v, col, packing);
+    const double res = (r.lambda * unpack(av, col, packing) + unpack(bv, col, packing)).norm();
+    const double denom = (std::abs(r.lambda) * norm_a + norm_b) * w.norm();
     r.residual = denom > 0.0 ? res / denom : res;
     result.roots.push_back(std::move(r));
   }
