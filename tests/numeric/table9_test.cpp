@@ -127,7 +127,9 @@ TEST(Table9, RealAndComplexFormsAgree) {
   EXPECT_FALSE(rr.a_real.empty());
   EXPECT_FALSE(rc.a_complex.empty());
   ASSERT_EQ(rr.roots.size(), rc.roots.size());
+  double worst = 0.0;
   for (std::size_t k = 0; k < rr.roots.size(); ++k) {
+    worst = std::max(worst, testing::relative_difference(rr.roots[k].lambda, rc.roots[k].lambda));
     EXPECT_LT(testing::relative_difference(rr.roots[k].lambda, rc.roots[k].lambda), 1e-12) << k;
     EXPECT_EQ(e_format(rr.roots[k].lambda.real(), 6), e_format(rc.roots[k].lambda.real(), 6));
     EXPECT_EQ(e_format(rr.roots[k].lambda.imag(), 6), e_format(rc.roots[k].lambda.imag(), 6));
@@ -136,6 +138,7 @@ TEST(Table9, RealAndComplexFormsAgree) {
       EXPECT_LT(std::abs(rr.roots[k].eigenvector[i] - rc.roots[k].eigenvector[i]), 1e-9);
     }
   }
+  std::printf("real vs complex form: largest relative root difference %.3g\n", worst);
 }
 
 }  // namespace
