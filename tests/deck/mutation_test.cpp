@@ -38,7 +38,7 @@ TEST(Mutations, NeverCrash) {
           deck.insert(at, 1, alphabet[rng() % alphabet.size()]);
           break;
       }
-      if (deck.empty()) deck = " ";
+      if (deck.empty()) deck.push_back(' ');
     }
     diag::Sink sink;
     card::ReadOptions options;
