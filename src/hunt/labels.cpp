@@ -1,6 +1,7 @@
 #include "hunt/labels.hpp"
 
 #include <array>
+#include <cmath>
 #include <map>
 #include <string_view>
 
@@ -32,6 +33,22 @@ std::string coordinate_label(int index) {
   return "coordinate " + std::to_string(index + 1);
 }
 
+std::string mode_label(const ModeSample& m) {
+  const int d = m.dominant;
+  const auto n = static_cast<int>(m.shape.size());
+  const bool truck_free = (d >= 0 && d < 6) || (d >= 10 && d < 16);
+  if (n == 18 && truck_free) {
+    const int partner = d < 10 ? d + 10 : d - 10;
+    const cdouble top = m.shape[static_cast<std::size_t>(d)];
+    const cdouble ratio =
+        top == cdouble(0) ? cdouble(0) : m.shape[static_cast<std::size_t>(partner)] / top;
+    if (std::abs(ratio) >= 0.5) {
+      return "both trucks, " + std::string(truck_parts[static_cast<std::size_t>(d % 10)]);
+    }
+  }
+  return coordinate_label(d);
+}
+
 std::vector<std::string> track_labels(const std::vector<Track>& tracks) {
   std::vector<std::string> labels;
   for (const auto& t : tracks) {
@@ -39,7 +56,7 @@ std::vector<std::string> track_labels(const std::vector<Track>& tracks) {
     std::string best;
     int best_count = 0;
     for (const auto& p : t.points) {
-      const std::string l = coordinate_label(p.sample.dominant);
+      const std::string l = mode_label(p.sample);
       if (++count[l] > best_count) {
         best_count = count[l];
         best = l;

@@ -111,8 +111,8 @@ std::string hunt_summary(const HuntResult& r) {
                 r.vehicle_name.c_str(), r.speeds.size(), v0, v1, r.truck_modes_kept);
   os << buf;
   os << r.tracks.size() << " tracked modes\n";
-  os << "  mode  label                                    f(Hz) at first speed  zeta first    "
-        "zeta last\n";
+  os << "  mode  label                                           f(Hz) first  zeta first"
+        "   zeta last\n";
   for (std::size_t t = 0; t < r.tracks.size(); ++t) {
     const auto& a = r.tracks[t].points.front().sample.lambda;
     const auto& b = r.tracks[t].points.back().sample.lambda;
@@ -126,9 +126,17 @@ std::string hunt_summary(const HuntResult& r) {
       }
       return std::string(s);
     };
-    std::snprintf(buf, sizeof buf, "  %4zu  %-40s %10.4f            %s  %s\n", t + 1,
-                  r.labels[t].c_str(), frequency_hz(a), z(a).c_str(), z(b).c_str());
+    std::snprintf(buf, sizeof buf, "  %4zu  %-46s %11.4f %11s %11s\n", t + 1, r.labels[t].c_str(),
+                  frequency_hz(a), z(a).c_str(), z(b).c_str());
     os << buf;
+  }
+  for (std::size_t t = 0; t < r.tracks.size(); ++t) {
+    const auto& first = r.tracks[t].points.front();
+    if (first.speed_index == 0 && first.sample.lambda.real() >= 0) {
+      std::snprintf(buf, sizeof buf, "mode %zu \"%s\" is unstable already at %g ft/s\n", t + 1,
+                    r.labels[t].c_str(), v0);
+      os << buf;
+    }
   }
   if (r.crossings.empty()) {
     os << "no damping ratio crosses zero in the range\n";

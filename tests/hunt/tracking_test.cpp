@@ -172,9 +172,22 @@ TEST(Labels, FromTheDominantCoordinate) {
   EXPECT_EQ(coordinate_label(17), "body, yaw");
   Track t1{{{0, {{-1, 1}, {}, 4}}, {1, {{-1, 1}, {}, 14}}, {2, {{-1, 1}, {}, 14}}}};
   Track t2{{{0, {{-1, 1}, {}, 14}}}};
-  auto labels = track_labels({t1, t2});
+  auto labels = track_labels({t1, t2});  // shapes empty: named by the dominant coordinate
   EXPECT_EQ(labels[0], "rear truck, rear wheelset, lateral");
   EXPECT_EQ(labels[1], "rear truck, rear wheelset, lateral #2");
+}
+
+TEST(Labels, PairsOfTruckModesMoveBothTrucks) {
+  std::vector<cdouble> shape(18, cdouble(0.01, 0));
+  shape[12] = 1;          // rear truck frame lateral dominates
+  shape[2] = {0.9, 0.1};  // the front truck's frame nearly as much, in phase
+  EXPECT_EQ(mode_label({{-1, 30}, shape, 12}), "both trucks, truck frame, lateral");
+  shape[2] = {-0.8, 0.2};
+  EXPECT_EQ(mode_label({{-1, 30}, shape, 12}), "both trucks, truck frame, lateral");
+  shape[2] = {0.3, 0};  // mostly the rear truck
+  EXPECT_EQ(mode_label({{-1, 30}, shape, 12}), "rear truck, truck frame, lateral");
+  shape[8] = 2;  // body lateral dominates: no pairing
+  EXPECT_EQ(mode_label({{-1, 30}, shape, 8}), "body, lateral");
 }
 
 }  // namespace
