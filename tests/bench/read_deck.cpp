@@ -1,9 +1,10 @@
 // Benchmark: deck::read_deck on a generated deck of up to 100,000 cards (target < 1 s),
 // at three sizes so that Google Benchmark can check that reading is linear in the deck.
 // The deck is one $COMPO with NJ=1000 whose STIFF columns are punched in full, 8 values
-// a card, the way a large archival deck would be.
+// a card, the way a large archival deck would be (with a field length, CM, to hold it).
 #include <benchmark/benchmark.h>
 
+#include <iostream>
 #include <string>
 
 #include "deck/read.hpp"
@@ -14,7 +15,7 @@ std::string make_deck(int cards) {
   const int nj = 1000;
   const int per_card = 8;
   const int cards_per_column = nj / per_card;
-  std::string deck = "JOB,CM250000,T300,P2.\n7/8/9\n BENCHMARK DECK\n";
+  std::string deck = "JOB,CM77777777,T300,P2.\n7/8/9\n BENCHMARK DECK\n";
   deck += " $START NTYPE=1,NEWTAP=0,$\n $COMPO\n COMNAM=1.00,NJ=1000,NCON=0,NRIGS=0,NFREE=1,\n";
   deck += " NCORCN(1)=1,PHI(1,1)=1,AMASS(1,1)=60.,\n";
   int made = 7;
@@ -43,8 +44,14 @@ void BM_ReadDeck(benchmark::State& state) {
   const std::string deck = make_deck(cards);
   for (auto _ : state) {
     dynalist::diag::Sink sink;
-    dynalist::deck::Run run = dynalist::deck::read_deck("bench.deck", deck, {}, sink);
-    benchmark::DoNotOptimize(run);
+    try {
+      dynalist::deck::Run run = dynalist::deck::read_deck("bench.deck", deck, {}, sink);
+      benchmark::DoNotOptimize(run);
+    } catch (const dynalist::diag::InputError& e) {
+      dynalist::diag::print(std::cerr, sink.all());
+      state.SkipWithError(e.what());
+      break;
+    }
   }
   state.SetComplexityN(cards);
   state.counters["cards/s"] =
