@@ -1,0 +1,285 @@
+// Benchmark: a whole DYNALIST job on trains of N coupled TVS cars, N = 1, 5, 20, 50
+// (decks written by tools/make-train-deck at benchmark start into a temporary directory,
+// every truck mode kept: 28N states). See docs/performance.md for the numbers.
+//
+//   BM_TrainJob/N/keep         the whole job in-process through cli::run_job (read, segments
+//                              1-3, listing to /dev/null, tapes), as `dynalist run` runs it
+//   BM_TrainRead/N             deck::read_deck_file alone
+//   BM_TrainSynthesis/N        segment 3 alone (numeric::synthesize) on the edited modes
+//   BM_TrainBareGgev/N         the bare LAPACK call (dggev, right vectors) on the very final
+//                              matrices segment 3 assembled: the floor segment 3 is held to
+//   BM_TrainPeakMemory/N       the built `dynalist run` as a child process: its peak RSS
+//                              (wait4's ru_maxrss) against the bytes of the dense synthesized
+//                              pencil, 2 n^2 * 8 (real form)
+//
+// Real (wall) time is the primary measure; CPU time is the whole process's (every OpenBLAS
+// thread), the better measure of work when other jobs load the 2 cores.
+// tools/bench fits the exponent of the job time against N from the JSON output.
+#include <benchmark/benchmark.h>
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cli/job.hpp"
+#include "deck/read.hpp"
+#include "numeric/eigen_bridge.hpp"
+#include "numeric/generalized_eigen.hpp"
+#include "numeric/segments.hpp"
+
+extern char** environ;
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace dynalist;
+
+// The scratch directory of this benchmark run (decks, tapes), removed at exit.
+struct Scratch {
+  fs::path path;
+  Scratch() {
+    path = fs::temp_directory_path() / ("dynalist-train-bench-" + std::to_string(::getpid()));
+    fs::create_directories(path);
+  }
+  ~Scratch() {
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
+};
+
+const fs::path& scratch() {
+  static Scratch s;
+  return s.path;
+}
+
+// The deck of an N-car train with `keep` truck modes, generated once per run.
+fs::path train_deck(int cars, int keep) {
+  static std::map<std::pair<int, int>, fs::path> made;
+  auto key = std::pair{cars, keep};
+  if (auto it = made.find(key); it != made.end()) return it->second;
+  const fs::path deck =
+      scratch() / ("train" + std::to_string(cars) + "-" + std::to_string(keep) + ".deck");
+  const std::string cmd =
+      "python3 '" + (fs::path(DYNALIST_SOURCE_DIR) / "tools" / "make-train-deck").string() + "' " +
+      std::to_string(cars) + " --keep " + std::to_string(keep) + " -o '" + deck.string() + "'";
+  if (std::system(cmd.c_str()) != 0) return {};
+  made[key] = deck;
+  return deck;
+}
+
+int system_size(int cars, int keep) {
+  return 4 * cars + 2 * cars * keep;
+}
+
+// Segments 1 and 2 of a train deck, in-process: what segment 3 starts from.
+struct Prepared {
+  deck::Run run;
+  std::vector<numeric::ComponentData> edited;
+  const deck::Segment3* syn = nullptr;
+  const deck::Origins* syn_origins = nullptr;
+};
+
+const Prepared& prepared(int cars, int keep) {
+  static std::map<std::pair<int, int>, Prepared> cache;
+  auto key = std::pair{cars, keep};
+  if (auto it = cache.find(key); it != cache.end()) return it->second;
+  Prepared& p = cache[key];
+  diag::Sink sink;
+  p.run = deck::read_deck_file(train_deck(cars, keep).string(), {}, sink);
+  std::vector<numeric::ComponentData> file;
+  for (const auto& step : p.run.steps) {
+    if (auto* s1 = std::get_if<deck::Segment1>(&step.body)) {
+      file.push_back(numeric::compute_component_modes(s1->component, step.origins, sink));
+    } else if (auto* s2 = std::get_if<deck::Segment2>(&step.body)) {
+      p.edited = numeric::edit_modes(file, *s2, step.origins, sink);
+    } else if (auto* s3 = std::get_if<deck::Segment3>(&step.body)) {
+      p.syn = s3;
+      p.syn_origins = &step.origins;
+    }
+  }
+  return p;
+}
+
+void label(benchmark::State& state, int cars, int keep) {
+  state.counters["cars"] = cars;
+  state.counters["states"] = system_size(cars, keep);
+  state.SetComplexityN(system_size(cars, keep));
+}
+
+// The dynalist executable: DYNALIST_BINARY from the environment, else next to bench/.
+fs::path dynalist_binary() {
+  if (const char* env = std::getenv("DYNALIST_BINARY")) return env;
+  std::error_code ec;
+  return fs::read_symlink("/proc/self/exe", ec).parent_path().parent_path() / "dynalist";
+}
+
+// Registered first so that it runs first, while this process is still small: Linux starts a
+// spawned child's ru_maxrss at the spawning process's own peak (the address space it execs
+// from), so the child's peak cannot read below ours. spawner_rss_MB records that floor.
+void BM_TrainPeakMemory(benchmark::State& state) {
+  const int cars = static_cast<int>(state.range(0));
+  const int keep = static_cast<int>(state.range(1));
+  const fs::path binary = dynalist_binary();
+  const std::string deck = train_deck(cars, keep).string();
+  if (!fs::exists(binary)) {
+    state.SkipWithError(("no dynalist binary at " + binary.string()).c_str());
+    return;
+  }
+  const std::string tapes = (scratch() / ("rss-tapes" + std::to_string(cars))).string();
+  std::vector<std::string> args = {binary.string(), "run",        deck, "-o",
+                                   "/dev/null",     "--tape-dir", tapes};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  long peak_kb = 0;
+  double child_cpu = 0;
+  for (auto _ : state) {
+    pid_t pid = 0;
+    posix_spawn_file_actions_t quiet;  // the job's notes would garble the benchmark table
+    posix_spawn_file_actions_init(&quiet);
+    posix_spawn_file_actions_addopen(&quiet, 2, "/dev/null", O_WRONLY, 0);
+    const int spawned = posix_spawn(&pid, argv[0], &quiet, nullptr, argv.data(), environ);
+    posix_spawn_file_actions_destroy(&quiet);
+    if (spawned != 0) {
+      state.SkipWithError("posix_spawn failed");
+      return;
+    }
+    int status = 0;
+    rusage ru{};
+    if (wait4(pid, &status, 0, &ru) != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+      state.SkipWithError("dynalist run failed");
+      return;
+    }
+    peak_kb = std::max(peak_kb, ru.ru_maxrss);
+    child_cpu = static_cast<double>(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
+                static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec) * 1e-6;
+  }
+  rusage self{};
+  getrusage(RUSAGE_SELF, &self);
+  state.counters["spawner_rss_MB"] = static_cast<double>(self.ru_maxrss) * 1024.0 / 1e6;
+  const double n = system_size(cars, keep);
+  const double dense_bytes = 2.0 * n * n * 8.0;
+  state.counters["peak_rss_MB"] = static_cast<double>(peak_kb) * 1024.0 / 1e6;
+  state.counters["child_cpu_s"] = child_cpu;
+  state.counters["dense_MB"] = dense_bytes / 1e6;
+  state.counters["rss_over_dense"] = static_cast<double>(peak_kb) * 1024.0 / dense_bytes;
+  label(state, cars, keep);
+}
+BENCHMARK(BM_TrainPeakMemory)
+    ->Args({1, 12})
+    ->Args({20, 12})
+    ->Args({50, 12})
+    ->Args({50, 6})
+    ->ArgNames({"cars", "keep"})
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();  // the child's CPU time is not this process's
+
+void BM_TrainJob(benchmark::State& state) {
+  const int cars = static_cast<int>(state.range(0));
+  const int keep = static_cast<int>(state.range(1));
+  const fs::path deck = train_deck(cars, keep);
+  if (deck.empty()) {
+    state.SkipWithError("tools/make-train-deck failed");
+    return;
+  }
+  cli::RunOptions options;
+  options.input = deck.string();
+  options.listing_out = "/dev/null";
+  options.tape_dir = (scratch() / ("tapes" + std::to_string(cars))).string();
+  options.reproducible = true;
+  for (auto _ : state) {
+    std::ostringstream err;
+    if (cli::run_job(options, err) != 0) {
+      state.SkipWithError(("dynalist run failed: " + err.str()).c_str());
+      break;
+    }
+  }
+  label(state, cars, keep);
+}
+BENCHMARK(BM_TrainJob)
+    ->ArgsProduct({{1, 5, 20, 50}, {12}})
+    ->Args({50, 6})
+    ->ArgNames({"cars", "keep"})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime();
+
+void BM_TrainRead(benchmark::State& state) {
+  const int cars = static_cast<int>(state.range(0));
+  const std::string deck = train_deck(cars, 12).string();
+  for (auto _ : state) {
+    diag::Sink sink;
+    benchmark::DoNotOptimize(deck::read_deck_file(deck, {}, sink));
+  }
+  label(state, cars, 12);
+}
+BENCHMARK(BM_TrainRead)
+    ->Arg(1)
+    ->Arg(5)
+    ->Arg(20)
+    ->Arg(50)
+    ->ArgName("cars")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime();
+
+void BM_TrainSynthesis(benchmark::State& state) {
+  const int cars = static_cast<int>(state.range(0));
+  const Prepared& p = prepared(cars, 12);
+  bool real = false;
+  for (auto _ : state) {
+    diag::Sink sink;
+    const auto r = numeric::synthesize(p.edited, *p.syn, *p.syn_origins, sink);
+    real = r.real_form;
+    benchmark::DoNotOptimize(r.roots.data());
+  }
+  state.SetLabel(real ? "real form (dggev)" : "complex form (zggev)");
+  label(state, cars, 12);
+}
+BENCHMARK(BM_TrainSynthesis)
+    ->Arg(1)
+    ->Arg(5)
+    ->Arg(20)
+    ->Arg(50)
+    ->ArgName("cars")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime();
+
+void BM_TrainBareGgev(benchmark::State& state) {
+  const int cars = static_cast<int>(state.range(0));
+  const Prepared& p = prepared(cars, 12);
+  diag::Sink sink;
+  const auto r = numeric::synthesize(p.edited, *p.syn, *p.syn_origins, sink);
+  if (!r.real_form) {
+    state.SkipWithError("the train's synthesis did not use the real form");
+    return;
+  }
+  const Eigen::MatrixXd a = numeric::view(r.a_real), b = numeric::view(r.b_real);
+  numeric::RealGeneralizedEigenSolver solver;
+  for (auto _ : state) benchmark::DoNotOptimize(solver.compute(b, -a));  // (lambda A + B) w = 0
+  state.SetLabel("dggev, right vectors");
+  label(state, cars, 12);
+}
+BENCHMARK(BM_TrainBareGgev)
+    ->Arg(1)
+    ->Arg(5)
+    ->Arg(20)
+    ->Arg(50)
+    ->ArgName("cars")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();
