@@ -195,3 +195,28 @@ TEST(Sweep, TracksCoverEverySpeedWhenAllModesAreKept) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Sweep, Table9FromTheExactFormulasAt450) {
+  // Table 9 was computed from the rounded Tables 2-7 (1.33E4 for 2f/V = 13333.3...): the
+  // builder's exact values move its roots slightly, by well under 1 %.
+  const double table9[][2] = {{-52.57933, 68.70713}, {-52.57744, 68.67808}, {-25.4945, 78.81063},
+                              {-25.45806, 78.79966}, {-5.443178, 22.3771},  {-5.507921, 22.27486},
+                              {-1.331225, 5.964313}, {-0.8636231, 4.418601}};
+  const VehicleModel model(tvs14_vehicle(), 6);
+  const auto modes = model.solve(450.0);
+  ASSERT_EQ(modes.size(), 8u);  // 16 roots, one per conjugate pair
+  double worst = 0;
+  for (const auto& t : table9) {
+    const std::complex<double> l(t[0], t[1]);
+    double best = 1e300;
+    for (const auto& m : modes) best = std::min(best, std::abs(m.lambda - l) / std::abs(l));
+    worst = std::max(worst, best);
+  }
+  EXPECT_LT(worst, 5e-3);
+  EXPECT_GT(worst, 1e-7);  // not the rounded deck: the exact formulas do differ
+  std::printf("Table 9 vs exact formulas: largest relative difference %.2e\n", worst);
+}
+
+}  // namespace
