@@ -243,6 +243,26 @@ class Reader {
   }
 
   void check_column_one() {
+    // A deck whose every DYNALIST card has column 1 punched was keyed one column to the
+    // left: one error says so, rather than one message per card.
+    std::size_t data = 0, punched = 0;
+    int first_punched = 0;
+    for (const auto& c : deck_.cards) {
+      if (c.kind != CardKind::data) continue;
+      ++data;
+      if (c.column(1) != ' ') {
+        ++punched;
+        if (first_punched == 0) first_punched = c.number;
+      }
+    }
+    if (data >= 2 && punched == data) {
+      report_.error(at(first_punched, 1),
+                    "all " + std::to_string(data) +
+                        " DYNALIST cards start in column 1: the deck is shifted "
+                        "one column to the left; DYNALIST cards start in column 2 "
+                        "and column 1 is not read");
+      return;
+    }
     for (const auto& c : deck_.cards) {
       if (c.kind != CardKind::data) continue;
       const char first = c.column(1);
