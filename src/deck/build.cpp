@@ -22,7 +22,28 @@ void add_cards(Step& step, int first, int last) {
   for (int c = first; c <= last; ++c) step.cards.push_back(c);
 }
 
+std::string octal(long long v) {
+  std::string out;
+  do {
+    out.insert(out.begin(), static_cast<char>('0' + (v & 7)));
+    v >>= 3;
+  } while (v > 0);
+  return out;
+}
+
 }  // namespace
+
+bool detail::fits_field_length(long long words, const std::string& what,
+                               const diag::SourceRef& where, const std::optional<JobCard>& job_card,
+                               card::Reporter& report) {
+  if (!job_card || !job_card->cm_words || words <= *job_card->cm_words) return true;
+  report.error(where, what + " take " + std::to_string(words) +
+                          " 60-bit words, more than the field length of the job card (card " +
+                          std::to_string(job_card->card) + ": CM" + octal(*job_card->cm_words) +
+                          " octal = " + std::to_string(*job_card->cm_words) +
+                          " words); raise CM or make the model smaller");
+  return false;
+}
 
 void build_steps(const namelist::Input& input, card::Reporter& report, Run& run) {
   run.title = input.title;
@@ -81,13 +102,14 @@ void build_steps(const namelist::Input& input, card::Reporter& report, Run& run)
     const namelist::Group& data = groups[g + 1];
     switch (*ntype) {
       case 1:
-        step.body = Segment1{newtap, detail::build_component(data, report, step.origins)};
+        step.body =
+            Segment1{newtap, detail::build_component(data, report, step.origins, run.job.job)};
         break;
       case 2:
         step.body = detail::build_edit(data, report, step.origins);
         break;
       default:
-        step.body = detail::build_synthesis(data, report, step.origins);
+        step.body = detail::build_synthesis(data, report, step.origins, run.job.job);
         break;
     }
     add_cards(step, start.first_card, data.last_card);

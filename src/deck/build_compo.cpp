@@ -38,7 +38,8 @@ void mirror_upper(Matrix& m, Origins& origins, const std::string& name) {
 
 }  // namespace
 
-Component build_component(const namelist::Group& compo, card::Reporter& report, Origins& origins) {
+Component build_component(const namelist::Group& compo, card::Reporter& report, Origins& origins,
+                          const std::optional<JobCard>& job_card) {
   GroupValues v(compo, kCompoVars, report, origins);
   Component c;
   c.comnam = v.real("COMNAM").value_or(0.0);
@@ -83,6 +84,11 @@ Component build_component(const namelist::Group& compo, card::Reporter& report, 
     report.error(compo.where, "NCON+NRIGS+NFREE is 0: the component has no coordinates to keep");
   }
   if (!sizes_ok) return c;  // nothing can be sized
+  if (!fits_field_length(limits::component_words(c.nj, ordered),
+                         "NJ=" + std::to_string(c.nj) + ", NCON+NRIGS+NFREE=" +
+                             std::to_string(ordered) + ": AMASS, DAMP, STIFF and PHI",
+                         v.where("NJ"), job_card, report))
+    return c;  // refused before the matrices are allocated
 
   const Extent nj_extent{c.nj, "NJ=" + std::to_string(c.nj)};
   const Extent ordered_extent{ordered, "NCON+NRIGS+NFREE=" + std::to_string(ordered)};

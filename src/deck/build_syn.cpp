@@ -19,7 +19,8 @@ constexpr std::array<VarSpec, 6> kSynVars = {{
 }};
 }  // namespace
 
-Segment3 build_synthesis(const namelist::Group& syn, card::Reporter& report, Origins& origins) {
+Segment3 build_synthesis(const namelist::Group& syn, card::Reporter& report, Origins& origins,
+                         const std::optional<JobCard>& job_card) {
   GroupValues v(syn, kSynVars, report, origins);
   Segment3 s;
   s.ifout = v.integer("IFOUT").value_or(0);
@@ -110,6 +111,11 @@ Segment3 build_synthesis(const namelist::Group& syn, card::Reporter& report, Ori
                                        std::to_string(limits::kMaxElementsG));
     return s;
   }
+  if (!fits_field_length(
+          static_cast<long long>(s.nrowg) * cols,
+          "G (NROWG=" + std::to_string(s.nrowg) + " x " + std::to_string(cols) + " columns)",
+          v.where("NROWG"), job_card, report))
+    return s;
   if (!v.given("G")) {
     report.error(syn.where, "$SYN without G (the constraint matrix)");
     return s;
