@@ -1,8 +1,11 @@
 #include "cli/input.hpp"
 
+#include <cstdint>
 #include <fstream>
 #include <sstream>
 
+#include "card/reporter.hpp"
+#include "deck/job_deck.hpp"
 #include "deck/read.hpp"
 #include "json/model_json.hpp"
 
@@ -56,6 +59,37 @@ LoadedJob load_job(const std::string& path, const card::ReadOptions& options, di
   } else {
     job.run = deck::read_deck(path, bytes, options, sink);
     job.card_images = split_lines(bytes);
+  }
+  return job;
+}
+
+}  // namespace dynalist::cli
+
+namespace dynalist::cli {
+
+LoadedJob salvage_job(const std::string& path, const card::ReadOptions& options) {
+  LoadedJob job;
+  try {
+    diag::Sink scratch(SIZE_MAX);  // the real diagnostics are already in the job's sink
+    const std::string bytes = read_file_bytes(path, scratch);
+    job.kind = detect_input_kind(path, bytes);
+    if (job.kind == InputKind::json) return job;
+    job.card_images = split_lines(bytes);
+    const card::CardDeck cards = card::read_cards(path, bytes, options, scratch);
+    card::Reporter report(scratch, &cards);
+    job.run.job = deck::build_job_deck(cards, report);
+    const std::vector<const card::Card*> data = cards.data_cards();
+    if (!data.empty()) {
+      const std::string_view title =
+          card::trim_right(std::string_view(data.front()->image).substr(1));
+      if (title.find_first_not_of(' ') == std::string_view::npos ||
+          title[title.find_first_not_of(' ')] != '$') {
+        job.run.title = std::string(title);
+        job.run.title_card = data.front()->number;
+      }
+    }
+  } catch (const std::exception&) {
+    // Best effort only: the listing then shows less, the errors are reported regardless.
   }
   return job;
 }

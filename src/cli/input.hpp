@@ -25,6 +25,11 @@ struct LoadedJob {
 // Reads the file and parses it; diagnostics go to sink. Throws diag::InputError.
 LoadedJob load_job(const std::string& path, const card::ReadOptions& options, diag::Sink& sink);
 
+// What the listing can still show of a deck that did not read cleanly (load_job threw):
+// its lines for the card echo, its control cards for the dayfile and its title card.
+// Never throws; whatever cannot be recovered is left empty (a JSON model gives nothing).
+LoadedJob salvage_job(const std::string& path, const card::ReadOptions& options);
+
 // Reads a whole file; a missing or unreadable file is an input error naming it.
 std::string read_file_bytes(const std::string& path, diag::Sink& sink);
 

@@ -2,7 +2,9 @@
 
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
@@ -12,6 +14,8 @@
 
 #include "cli/app.hpp"
 #include "cli/input.hpp"
+#include "cli/time_limit.hpp"
+#include "deck/limits.hpp"
 #include "json/results_json.hpp"
 #include "listing/blocks.hpp"
 #include "listing/printer.hpp"
@@ -57,12 +61,17 @@ class JobRunner {
         job_(job),
         p_(printer),
         sink_(sink),
-        tapes_(options.tape_dir.empty() ? default_tape_dir(options.input) : options.tape_dir) {}
+        tapes_(options.tape_dir.empty() ? default_tape_dir(options.input) : options.tape_dir) {
+    const auto& jc = job_.run.job.job;
+    if (jc && jc->time_limit_seconds) time_limit::arm(*jc->time_limit_seconds);
+  }
 
   void run_all() {
     for (const auto& step : job_.run.steps) {
       check_time(step);
       current_card_ = step.where.card;
+      current_where_ = step.where;
+      publish_time_limit_fallback();
       if (std::holds_alternative<deck::Stop>(step.body)) break;
       if (auto* s1 = std::get_if<deck::Segment1>(&step.body)) segment1(step, *s1);
       if (auto* s2 = std::get_if<deck::Segment2>(&step.body)) segment2(step, *s2);
@@ -73,18 +82,46 @@ class JobRunner {
 
   const std::vector<numeric::SynthesisResult>& results() const { return results_; }
   int current_card() const { return current_card_; }
+  // The step running (its $START card), for errors that arise outside the deck (tapes).
+  const diag::SourceRef& current_where() const { return current_where_; }
 
  private:
+  // If the job card has a T, what the SIGXCPU handler prints should the limit strike inside
+  // this step: the listing so far, the TIME LIMIT block naming the step's card, the dayfile.
+  void publish_time_limit_fallback() {
+    const auto& jc = job_.run.job.job;
+    if (!jc || !jc->time_limit_seconds) return;
+    listing::Printer tail;
+    listing::print_error_block(tail, current_card_, "TIME LIMIT: THE JOB CARD'S T WAS EXCEEDED");
+    listing::print_dayfile(
+        tail, job_.run.job,
+        options_.reproducible ? 0.0 : static_cast<double>(*jc->time_limit_seconds),
+        jc->cm_words.value_or(0), "TIME LIMIT");
+    time_limit::Fallback f;
+    f.listing = p_.text() + tail.text();
+    f.listing_path = options_.listing_out;
+    f.message = options_.input + ":" + std::to_string(current_card_) +
+                ": error: TIME LIMIT: the job card's T (" +
+                std::to_string(*jc->time_limit_seconds) +
+                " CPU seconds) was exceeded in the step of this card; the job is stopped\n";
+    for (const auto& t : tapes_.temporaries()) f.remove_files.push_back(t.string());
+    if (tapes_.created_directory()) f.remove_directory = tapes_.directory().string();
+    time_limit::publish(std::move(f));
+  }
+
   void check_time(const deck::Step& step) {
     const auto& jc = job_.run.job.job;
-    if (jc && jc->time_limit_seconds && cpu_seconds() > static_cast<double>(*jc->time_limit_seconds)) {
+    if (jc && jc->time_limit_seconds &&
+        cpu_seconds() > static_cast<double>(*jc->time_limit_seconds)) {
       throw TimeLimit{step.where.card};
     }
   }
 
   void segment1(const deck::Step& step, const deck::Segment1& s) {
     listing::print_component(p_, s.component);
-    numeric::ComponentData data = numeric::compute_component_modes(s.component, step.origins, sink_);
+    numeric::ComponentData data =
+        numeric::compute_component_modes(s.component, step.origins, sink_);
+    note_infinite_roots(step, s, data);
     if (s.component.ifout != 0) listing::print_component_intermediate(p_, s.component, data);
     tape::Tape file{tape::Kind::component_data, {}};
     bool new_file = s.newtap == 0;
@@ -92,31 +129,60 @@ class JobRunner {
       if (auto existing = tapes_.component_file()) {
         file = std::move(*existing);
       } else {
-        sink_.warning(step.origins.of("NEWTAP"),
-                      "NEWTAP asks to append, but there is no component data file yet; a new one is started");
+        sink_.warning(
+            step.origins.of("NEWTAP"),
+            "NEWTAP asks to append, but there is no component data file yet; a new one is started");
         new_file = true;
       }
     }
     file.components.push_back(data);
     tapes_.stage_component_file(std::move(file));
+    publish_time_limit_fallback();  // the new temporary tape is the handler's to remove
     listing::print_segment1_summary(p_, data, new_file);
+  }
+
+  // A singular free mass matrix gives infinite roots: segment 1 drops them (the listing
+  // counts them) and the job goes on; the user hears of it here too, and louder when no
+  // finite mode is left.
+  void note_infinite_roots(const deck::Step& step, const deck::Segment1& s,
+                           const numeric::ComponentData& data) {
+    if (data.dropped_infinite == 0) return;
+    const diag::SourceRef at = step.origins.has("AMASS") ? step.origins.of("AMASS") : step.where;
+    const std::string what =
+        std::to_string(data.dropped_infinite) +
+        " infinite root(s) of component COMNAM=" + listing_name(s.component.comnam) +
+        " dropped: its free mass matrix PHI_f'*AMASS*PHI_f is singular";
+    if (data.eigenvalues.empty())
+      sink_.warning(at, what + "; no finite mode is left (is AMASS given?)");
+    else
+      sink_.note(at, what + "; the job goes on with the " +
+                         std::to_string(data.eigenvalues.size()) + " finite root(s)");
+  }
+
+  static std::string listing_name(double name) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.2f", name);
+    return buf;
   }
 
   void segment2(const deck::Step& step, const deck::Segment2& s) {
     auto file = tapes_.component_file();
     if (!file) {
-      sink_.error(step.where, "segment 2 needs a component data file, and the tape directory has none");
+      sink_.error(step.where,
+                  "segment 2 needs a component data file, and the tape directory has none");
       throw diag::InputError("no component data file");
     }
     auto edited = numeric::edit_modes(file->components, s, step.origins, sink_);
     listing::print_segment2_summary(p_, edited);
     tapes_.stage_edited_file(tape::Tape{tape::Kind::edited, std::move(edited)});
+    publish_time_limit_fallback();
   }
 
   void segment3(const deck::Step& step, const deck::Segment3& s) {
     auto file = tapes_.edited_file();
     if (!file) {
-      sink_.error(step.where, "segment 3 needs an edited component data file, and the tape directory has none");
+      sink_.error(step.where,
+                  "segment 3 needs an edited component data file, and the tape directory has none");
       throw diag::InputError("no edited component data file");
     }
     listing::print_synthesis_input(p_, s);
@@ -134,7 +200,24 @@ class JobRunner {
   tape::TapeDirectory tapes_;
   std::vector<numeric::SynthesisResult> results_;
   int current_card_ = 0;
+  diag::SourceRef current_where_;
 };
+
+// Diagnostics raised after the deck was read (segments, tapes) name a card through the
+// step's origins but carry no image: give them the card as punched, so that every error
+// shows its card and caret.
+void attach_card_images(std::vector<diag::Diagnostic>& all, const std::string& file,
+                        const std::vector<std::string>& images) {
+  for (auto& d : all) {
+    if (!d.card_image.empty() || d.where.file != file || d.where.card < 1) continue;
+    if (static_cast<std::size_t>(d.where.card) > images.size()) continue;
+    std::string image = images[static_cast<std::size_t>(d.where.card - 1)];
+    image = std::string(card::trim_right(image.substr(0, std::min<std::size_t>(image.size(), 80))));
+    bool printable = true;
+    for (char c : image) printable = printable && c >= 0x20 && c <= 0x7E;
+    if (printable) d.card_image = std::move(image);
+  }
+}
 
 std::string first_error_message(const diag::Sink& sink, int* card) {
   for (const auto& d : sink.all()) {
@@ -157,6 +240,34 @@ bool write_text(const std::string& path, const std::string& text, std::ostream& 
   return true;
 }
 
+// The CM rule of deck/limits.hpp for a JSON model (a deck is checked as it is read, before
+// its matrices are allocated; a JSON model's matrices are in the file already).
+void check_json_field_length(const deck::Run& run, diag::Sink& sink) {
+  const auto& jc = run.job.job;
+  if (!jc || !jc->cm_words) return;
+  for (const auto& step : run.steps) {
+    long long words = 0;
+    std::string what, var;
+    if (const auto* s1 = std::get_if<deck::Segment1>(&step.body)) {
+      const auto& c = s1->component;
+      words =
+          deck::limits::component_words(c.nj, static_cast<long long>(c.ncon) + c.nrigs + c.nfree);
+      what = "NJ=" + std::to_string(c.nj) + ": AMASS, DAMP, STIFF and PHI";
+      var = "NJ";
+    } else if (const auto* s3 = std::get_if<deck::Segment3>(&step.body)) {
+      words = static_cast<long long>(s3->g.rows) * s3->g.cols;
+      what = "G (" + std::to_string(s3->g.rows) + " x " + std::to_string(s3->g.cols) + ")";
+      var = "G";
+    }
+    if (words > *jc->cm_words) {
+      const diag::SourceRef at = step.origins.has(var) ? step.origins.of(var) : step.where;
+      sink.error(at, what + " take " + std::to_string(words) +
+                         " 60-bit words, more than the job card's field length CM (" +
+                         std::to_string(*jc->cm_words) + " words)");
+    }
+  }
+}
+
 }  // namespace
 
 int run_job(const RunOptions& options, std::ostream& err) {
@@ -167,15 +278,20 @@ int run_job(const RunOptions& options, std::ostream& err) {
   std::string dayfile_status = "JOB COMPLETED";
   try {
     job = load_job(options.input, options.read, sink);
+    if (job->kind == InputKind::json) check_json_field_length(job->run, sink);
     sink.throw_if_errors();
   } catch (const diag::InputError&) {
     status = exit_input;
   }
 
-  const std::string title = job ? job->run.title : std::string{};
+  // A deck that did not read still gets its title, card echo and dayfile in the listing, so
+  // that the card the error block names can be seen there.
+  const LoadedJob shown_storage = job ? LoadedJob{} : salvage_job(options.input, options.read);
+  const LoadedJob& shown = job ? *job : shown_storage;
+  const std::string title = shown.run.title;
   listing::print_banner(printer, title, "DYNALIST " DYNALIST_VERSION_STRING,
                         options.reproducible ? std::string("74/08/01") : today());
-  if (job && !job->card_images.empty()) listing::print_deck_echo(printer, job->card_images);
+  if (!shown.card_images.empty()) listing::print_deck_echo(printer, shown.card_images);
 
   std::vector<numeric::SynthesisResult> results;
   if (status == exit_ok) {
@@ -186,7 +302,13 @@ int run_job(const RunOptions& options, std::ostream& err) {
     } catch (const diag::InputError&) {
       status = exit_input;
     } catch (const tape::TapeError& e) {
-      sink.error({e.path().string(), 0, 0, {}}, e.what());
+      // Named twice: the step whose tape it is (the error block's card), and the tape and
+      // record in the message.
+      try {
+        sink.error(runner.current_where(), e.what());
+      } catch (const diag::InputError&) {
+        // the error limit was reached just now; the error is still recorded
+      }
       status = exit_input;
     } catch (const TimeLimit& t) {
       status = exit_time_limit;
@@ -201,12 +323,15 @@ int run_job(const RunOptions& options, std::ostream& err) {
     dayfile_status = "JOB STOPPED: INPUT ERROR";
   }
 
-  deck::JobDeck jobdeck = job ? job->run.job : deck::JobDeck{};
+  time_limit::disarm();  // from here on the job ends on its own
+  deck::JobDeck jobdeck = shown.run.job;
   long long cm = (jobdeck.job && jobdeck.job->cm_words) ? *jobdeck.job->cm_words : 0;
   listing::print_dayfile(printer, jobdeck, options.reproducible ? 0.0 : cpu_seconds(), cm,
                          dayfile_status);
 
-  diag::print(err, sink.all());
+  std::vector<diag::Diagnostic> all = sink.all();
+  attach_card_images(all, options.input, shown.card_images);
+  diag::print(err, all);
   if (options.listing_out.empty()) {
     std::cout << printer.text();
     std::cout.flush();

@@ -84,6 +84,13 @@ void TapeDirectory::stage_edited_file(Tape tape) {
   stage(edited_, std::move(tape), Kind::edited, edited_path());
 }
 
+std::vector<fs::path> TapeDirectory::temporaries() const {
+  std::vector<fs::path> out;
+  for (const auto* slot : {&component_, &edited_})
+    if (*slot) out.push_back((*slot)->temporary);
+  return out;
+}
+
 void TapeDirectory::commit() {
   for (auto [slot, final_path] :
        {std::pair{&component_, component_path()}, std::pair{&edited_, edited_path()}}) {

@@ -8,6 +8,7 @@
 
 #include <filesystem>
 #include <optional>
+#include <vector>
 
 #include "tape/tape_file.hpp"
 
@@ -44,6 +45,11 @@ class TapeDirectory {
   void commit();
 
   bool has_pending() const { return component_.has_value() || edited_.has_value(); }
+  // The temporary files of the pending tapes, and whether this job created the directory:
+  // what a process that must stop at once (the CPU time limit, cli/time_limit.hpp) removes
+  // itself, since the destructor will not run.
+  std::vector<std::filesystem::path> temporaries() const;
+  bool created_directory() const { return created_directory_ && !committed_; }
 
  private:
   struct Pending {

@@ -1,0 +1,35 @@
+// The job card's T inside a long step. Between steps the job runner checks the CPU time
+// itself and ends the listing normally; but one eigensolve can run for minutes, so the limit
+// is also armed as RLIMIT_CPU: past T CPU seconds the kernel sends SIGXCPU and the handler
+// writes the listing as it stood at the start of the step, ended by the TIME LIMIT block
+// and dayfile the job runner prepared (publish), removes the job's temporary tapes, and
+// leaves with exit status 3. Everything the handler uses was built before the signal, so it
+// only calls write(2), open(2), unlink(2), rmdir(2) and _exit(2). The hard limit is set a
+// little above T (kHardGraceSeconds) so that a process that somehow ignores SIGXCPU is
+// still killed, never left running.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace dynalist::cli::time_limit {
+
+inline constexpr long long kHardGraceSeconds = 10;
+
+// What the handler does if the limit strikes now.
+struct Fallback {
+  std::string listing;                    // the whole listing to write
+  std::string listing_path;               // where to: empty for standard output
+  std::string message;                    // the line for standard error
+  std::vector<std::string> remove_files;  // the job's temporary tapes
+  std::string remove_directory;           // a tape directory the job created (rmdir if empty)
+};
+
+// Arms the limit at `seconds` of process CPU time (the kernel counts whole seconds).
+void arm(long long seconds);
+// Replaces what the handler would do (the previous fallback is freed after the swap).
+void publish(Fallback fallback);
+// The job is ending on its own: the handler is no longer wanted (SIGXCPU ignored).
+void disarm();
+
+}  // namespace dynalist::cli::time_limit
