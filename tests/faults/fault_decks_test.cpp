@@ -1,0 +1,144 @@
+// Every fault deck of tests/faults/decks through the built binary, against the table
+// tests/faults/expectations.tsv (the format is in fault_table.hpp). Beyond each deck's own
+// expectations, every deck must keep the general promises: an exit status of 0, 2 or 3 and
+// never a crash or an internal error; on status 2 an error block and a dayfile saying the job
+// stopped, no tape left behind, and every error that names a card and column printed with the
+// card image and a caret under that column.
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "../cli/process.hpp"
+#include "fault_table.hpp"
+
+namespace dynalist::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path faults_dir() {
+  return source_dir() / "tests" / "faults";
+}
+
+const FaultTable& table() {
+  static const FaultTable t = read_fault_table(faults_dir() / "expectations.tsv");
+  return t;
+}
+
+std::vector<std::string> table_decks() {
+  std::vector<std::string> names;
+  for (const auto& [name, rows] : table()) names.push_back(name);
+  return names;
+}
+
+// Decks the table marks `used-by` are run by another test of this suite.
+bool run_here(const std::vector<Expectation>& rows) {
+  for (const auto& e : rows)
+    if (e.kind == "used-by") return false;
+  return true;
+}
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> lines;
+  std::stringstream ss(text);
+  for (std::string l; std::getline(ss, l);) lines.push_back(l);
+  return lines;
+}
+
+// A card with nothing printable on it (binary garbage) has no image to show under its error.
+bool blank_card(const std::vector<std::string>& lines, int card) {
+  if (card < 1 || static_cast<std::size_t>(card) > lines.size()) return false;
+  for (char c : lines[static_cast<std::size_t>(card - 1)])
+    if (c > 0x20 && c < 0x7F) return false;
+  return true;
+}
+
+class FaultDeck : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(FaultDeck, AnswersAsTheTableSays) {
+  const std::string name = GetParam();
+  const auto& rows = table().at(name);
+  if (!run_here(rows)) GTEST_SKIP() << name << " is run by " << rows.front().where;
+  TempDir dir("fault");
+  const fs::path deck = faults_dir() / "decks" / name;
+  ASSERT_TRUE(fs::exists(deck)) << deck;
+  const fs::path tapes = dir.path / "tapes";
+  const fs::path listing = dir.path / "listing.txt";
+  const auto r = run_dynalist("run '" + deck.string() + "' --tape-dir '" + tapes.string() +
+                                  "' -o '" + listing.string() + "' --reproducible",
+                              dir.path);
+  const std::string out = read_text(listing);
+  const auto diags = parse_diagnostics(r.err, deck.string());
+  const auto deck_lines = lines_of(read_text(deck));
+  SCOPED_TRACE(name + "\n--- stderr ---\n" + r.err);
+
+  // The general promises.
+  EXPECT_TRUE(r.status == 0 || r.status == 2 || r.status == 3) << "status " << r.status;
+  EXPECT_EQ(r.err.find("internal error"), std::string::npos);
+  int errors = 0;
+  for (const auto& d : diags) {
+    if (d.severity != "error") continue;
+    ++errors;
+    if (d.card && d.column && !blank_card(deck_lines, *d.card)) {
+      ASSERT_GE(d.below.size(), 2u) << "no card image and caret under: " << d.message;
+      EXPECT_EQ(d.below[1], std::string(static_cast<std::size_t>(*d.column + 1), ' ') + "^")
+          << d.message;
+    }
+  }
+  if (r.status == 2) {
+    EXPECT_GT(errors, 0) << "status 2 without an error naming the deck";
+    EXPECT_NE(out.find("JOB STOPPED"), std::string::npos) << out;
+    EXPECT_NE(out.find("JOB STOPPED: INPUT ERROR"), std::string::npos) << out;
+    EXPECT_FALSE(fs::exists(tapes)) << "a failing job left a tape directory";
+  }
+
+  for (const auto& e : rows) {
+    SCOPED_TRACE("expectations.tsv line " + std::to_string(e.line));
+    if (e.kind == "status") {
+      EXPECT_EQ(r.status, std::stoi(e.where));
+    } else if (e.kind == "errors") {
+      EXPECT_EQ(errors, std::stoi(e.where));
+    } else if (e.kind == "stop") {
+      const std::string line =
+          e.where == "-" ? std::string("JOB STOPPED (CARD NOT KNOWN)")
+                         : "JOB STOPPED AT CARD" + std::string(6 - e.where.size(), ' ') + e.where;
+      EXPECT_NE(out.find(line), std::string::npos) << line << "\n" << out;
+    } else if (e.kind == "listing") {
+      EXPECT_NE(out.find(e.text), std::string::npos) << e.text << "\n" << out;
+    } else if (e.kind == "error" || e.kind == "warning" || e.kind == "note") {
+      bool found = false;
+      for (const auto& d : diags)
+        found = found || (d.severity == e.kind && at_place(d, e.where) &&
+                          d.message.find(e.text) != std::string::npos);
+      EXPECT_TRUE(found) << "no " << e.kind << " at " << e.where << " saying '" << e.text << "'";
+    } else {
+      ADD_FAILURE() << "unknown kind " << e.kind;
+    }
+  }
+}
+
+std::string test_name(const ::testing::TestParamInfo<std::string>& param) {
+  std::string n = param.param;
+  for (char& c : n)
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  return n;
+}
+
+INSTANTIATE_TEST_SUITE_P(Decks, FaultDeck, ::testing::ValuesIn(table_decks()), test_name);
+
+// No deck without expectations, no expectations without a deck.
+TEST(FaultTable, EveryDeckHasExpectationsAndEveryRowADeck) {
+  std::set<std::string> on_disk, in_table;
+  for (const auto& e : fs::directory_iterator(faults_dir() / "decks"))
+    on_disk.insert(e.path().filename().string());
+  for (const auto& [name, rows] : table()) {
+    in_table.insert(name);
+    bool has_status = false;
+    for (const auto& r : rows) has_status = has_status || r.kind == "status" || r.kind == "used-by";
+    EXPECT_TRUE(has_status) << name << " has no status row";
+  }
+  EXPECT_EQ(on_disk, in_table);
+}
+
+}  // namespace
+}  // namespace dynalist::testing
