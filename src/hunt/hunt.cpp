@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 #include <fstream>
 #include <ostream>
 
@@ -138,12 +139,15 @@ int run_hunt(const HuntOptions& o, std::ostream& out, std::ostream& err) {
             out << "plot: " << p.image_path << " (script " << p.script_path << ", data "
                 << p.data_path << ")\n";
             break;
-          case RenderStatus::gnuplot_missing:
+          case RenderStatus::gnuplot_missing: {
+            const std::filesystem::path script(p.script_path);
+            const std::string dir =
+                script.has_parent_path() ? script.parent_path().string() : std::string(".");
             sink.warning({p.image_path, 0, 0, {}}, why + "; wrote " + p.script_path + " and " +
-                                                       p.data_path +
-                                                       ": render them with `gnuplot " +
-                                                       p.script_path + "` run in that directory");
-            break;
+                                                       p.data_path + ": render them with `cd " +
+                                                       dir + " && gnuplot " +
+                                                       script.filename().string() + "`");
+          } break;
           case RenderStatus::gnuplot_failed:
             sink.error({p.image_path, 0, 0, {}}, why);
             ok = false;
