@@ -3,6 +3,7 @@
 // file; the segments run it.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <unordered_map>
@@ -52,16 +53,25 @@ class Origins {
   bool has(const std::string& name, int i = 1, int j = 1) const;
 
  private:
-  struct Key {
-    std::string name;
-    int i, j;
-    bool operator==(const Key&) const = default;
+  // A deck assigns hundreds of thousands of elements: each is kept as 16 bytes keyed by
+  // one 64-bit word (variable, i, j); file names and JSON paths are stored once each.
+  struct Compact {
+    std::uint32_t file = 0;  // index into files_
+    std::int32_t card = 0;
+    std::int32_t column = 0;
+    std::int32_t json = -1;  // index into json_paths_, or -1
   };
-  struct KeyHash {
-    std::size_t operator()(const Key& k) const noexcept;
-  };
-  std::unordered_map<Key, SourceRef, KeyHash> elements_;
-  std::unordered_map<std::string, SourceRef> first_;
+  std::uint64_t key(std::size_t variable, int i, int j) const;
+  std::size_t variable_id(const std::string& name);
+  std::optional<std::size_t> find_variable(const std::string& name) const;
+  Compact compact(SourceRef&& where);
+  SourceRef expand(const Compact& c) const;
+
+  std::vector<std::string> variables_;
+  std::vector<Compact> first_;  // per variable
+  std::vector<std::string> files_;
+  std::vector<std::string> json_paths_;
+  std::unordered_map<std::uint64_t, Compact> elements_;
 };
 
 // ---- the steps -------------------------------------------------------------------------

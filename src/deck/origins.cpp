@@ -1,29 +1,78 @@
-#include <functional>
+#include <algorithm>
 
 #include "deck/model.hpp"
 
 namespace dynalist::deck {
 
-std::size_t Origins::KeyHash::operator()(const Key& k) const noexcept {
-  std::size_t h = std::hash<std::string>{}(k.name);
-  h ^= std::hash<int>{}(k.i) + 0x9e3779b9u + (h << 6) + (h >> 2);
-  h ^= std::hash<int>{}(k.j) + 0x9e3779b9u + (h << 6) + (h >> 2);
-  return h;
+// Subscripts are bounded by the deck limits (at most 100,000 columns of G), far inside the
+// 28 bits each gets here; the variable index takes the top 8 bits.
+std::uint64_t Origins::key(std::size_t variable, int i, int j) const {
+  auto u = [](int v) { return static_cast<std::uint64_t>(static_cast<std::uint32_t>(v) & 0x0FFFFFFFu); };
+  return (static_cast<std::uint64_t>(variable) << 56) | (u(i) << 28) | u(j);
+}
+
+// A group has a dozen variables: a linear search beats hashing the name.
+std::optional<std::size_t> Origins::find_variable(const std::string& name) const {
+  for (std::size_t k = 0; k < variables_.size(); ++k) {
+    if (variables_[k] == name) return k;
+  }
+  return std::nullopt;
+}
+
+std::size_t Origins::variable_id(const std::string& name) {
+  if (auto k = find_variable(name)) return *k;
+  variables_.push_back(name);
+  first_.emplace_back();
+  first_.back().card = -1;  // "not assigned yet"
+  return variables_.size() - 1;
+}
+
+Origins::Compact Origins::compact(SourceRef&& where) {
+  Compact c;
+  // Files: a run has one; look at the last one first.
+  auto f = std::find(files_.rbegin(), files_.rend(), where.file);
+  if (f == files_.rend()) {
+    files_.push_back(std::move(where.file));
+    c.file = static_cast<std::uint32_t>(files_.size() - 1);
+  } else {
+    c.file = static_cast<std::uint32_t>(files_.rend() - f - 1);
+  }
+  c.card = where.card;
+  c.column = where.column;
+  if (!where.json_path.empty()) {
+    json_paths_.push_back(std::move(where.json_path));
+    c.json = static_cast<std::int32_t>(json_paths_.size() - 1);
+  }
+  return c;
+}
+
+SourceRef Origins::expand(const Compact& c) const {
+  SourceRef r;
+  if (c.file < files_.size()) r.file = files_[c.file];
+  r.card = c.card;
+  r.column = c.column;
+  if (c.json >= 0) r.json_path = json_paths_[static_cast<std::size_t>(c.json)];
+  return r;
 }
 
 void Origins::set(const std::string& name, int i, int j, SourceRef where) {
-  first_.try_emplace(name, where);
-  elements_[Key{name, i, j}] = std::move(where);
+  std::size_t v = variable_id(name);
+  Compact c = compact(std::move(where));
+  if (first_[v].card < 0) first_[v] = c;
+  elements_[key(v, i, j)] = c;
 }
 
 SourceRef Origins::of(const std::string& name, int i, int j) const {
-  if (auto it = elements_.find(Key{name, i, j}); it != elements_.end()) return it->second;
-  if (auto it = first_.find(name); it != first_.end()) return it->second;
+  auto v = find_variable(name);
+  if (!v) return {};
+  if (auto it = elements_.find(key(*v, i, j)); it != elements_.end()) return expand(it->second);
+  if (first_[*v].card >= 0) return expand(first_[*v]);
   return {};
 }
 
 bool Origins::has(const std::string& name, int i, int j) const {
-  return elements_.count(Key{name, i, j}) != 0;
+  auto v = find_variable(name);
+  return v && elements_.count(key(*v, i, j)) != 0;
 }
 
 }  // namespace dynalist::deck
