@@ -42,9 +42,9 @@ TEST(LegacyDecks, AllReadWithoutErrors) {
 }
 
 TEST(LegacyDecks, Tvs14MatchesTables2To7) {
-  // A copy of /work/shared/reference/tvs14.json, the transcription of the report's tables.
-  std::ifstream in(DYNALIST_SOURCE_DIR "/tests/data/deck/tvs14.json");
-  ASSERT_TRUE(in) << "tests/data/deck/tvs14.json missing";
+  // A copy of shared/reference/tvs14.json, the transcription of the report's tables.
+  std::ifstream in(DYNALIST_SOURCE_DIR "/tests/data/reference/tvs14.json");
+  ASSERT_TRUE(in) << "tests/data/reference/tvs14.json missing";
   const nlohmann::json t = nlohmann::json::parse(in);
   deck::Run run = read_clean("tvs14.deck");
   ASSERT_EQ(run.steps.size(), 5u);

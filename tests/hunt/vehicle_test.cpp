@@ -21,7 +21,7 @@ using dynalist::deck::Segment3;
 
 nlohmann::json reference() {
   // A verbatim copy of the project's transcription of the report (shared/reference).
-  std::ifstream in(std::string(DYNALIST_SOURCE_DIR) + "/tests/data/hunt/tvs14.json");
+  std::ifstream in(std::string(DYNALIST_SOURCE_DIR) + "/tests/data/reference/tvs14.json");
   return nlohmann::json::parse(in);
 }
 

@@ -21,7 +21,7 @@ TEST(Golden, IsWhatTheScriptWritesFromTheTranscription) {
   fs::create_directories(out);
   const std::string repo = DYNALIST_SOURCE_DIR;
   const std::string command = "python3 '" + repo + "/tools/golden-from-report' '" + repo +
-                              "/../shared/reference/tvs14.json' --out '" + out.string() +
+                              "/tests/data/reference/tvs14.json' --out '" + out.string() +
                               "' > /dev/null";
   ASSERT_EQ(std::system(command.c_str()), 0) << command;
   int compared = 0;

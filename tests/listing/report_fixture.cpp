@@ -1,4 +1,4 @@
-// Reads ../shared/reference/tvs14.json (beside the repository, as in CI).
+// Reads tests/data/reference/tvs14.json (a copy of the report transcription).
 #include "report_fixture.hpp"
 
 #include <algorithm>
@@ -14,7 +14,7 @@ using nlohmann::json;
 
 const json& report() {
   static const json j =
-      json::parse(read_text(std::string(DYNALIST_SOURCE_DIR) + "/../shared/reference/tvs14.json"));
+      json::parse(read_text(std::string(DYNALIST_SOURCE_DIR) + "/tests/data/reference/tvs14.json"));
   return j;
 }
 

@@ -16,8 +16,7 @@ namespace dynalist::numeric::testing {
 
 inline const nlohmann::json& tvs14_json() {
   static const nlohmann::json j = [] {
-    std::ifstream in(std::string(DYNALIST_SOURCE_DIR) + "/../shared/reference/tvs14.json");
-    if (!in) in.open("/work/shared/reference/tvs14.json");
+    std::ifstream in(std::string(DYNALIST_SOURCE_DIR) + "/tests/data/reference/tvs14.json");
     return nlohmann::json::parse(in);
   }();
   return j;
