@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <new>
 #include <optional>
 #include <sstream>
 
@@ -240,6 +241,18 @@ bool write_text(const std::string& path, const std::string& text, std::ostream& 
   return true;
 }
 
+// A model within the fixed limits (deck/limits.hpp) may still not fit this machine's memory
+// (NJ=5000 needs 800 MB for its matrices alone): a clear error, status 2, not a crash.
+void report_out_of_memory(diag::Sink& sink, diag::SourceRef where, const std::string& when) {
+  try {
+    sink.error(std::move(where),
+               "out of memory " + when +
+                   ": the model is too large for this machine (limits: docs/errors.md)");
+  } catch (const diag::InputError&) {
+    // the error limit was reached just now; the error is still recorded
+  }
+}
+
 // The CM rule of deck/limits.hpp for a JSON model (a deck is checked as it is read, before
 // its matrices are allocated; a JSON model's matrices are in the file already).
 void check_json_field_length(const deck::Run& run, diag::Sink& sink) {
@@ -282,6 +295,10 @@ int run_job(const RunOptions& options, std::ostream& err) {
     sink.throw_if_errors();
   } catch (const diag::InputError&) {
     status = exit_input;
+  } catch (const std::bad_alloc&) {
+    job.reset();
+    report_out_of_memory(sink, {options.input, 0, 0, {}}, "while reading the input");
+    status = exit_input;
   }
 
   // A deck that did not read still gets its title, card echo and dayfile in the listing, so
@@ -309,6 +326,9 @@ int run_job(const RunOptions& options, std::ostream& err) {
       } catch (const diag::InputError&) {
         // the error limit was reached just now; the error is still recorded
       }
+      status = exit_input;
+    } catch (const std::bad_alloc&) {
+      report_out_of_memory(sink, runner.current_where(), "in the step of this card");
       status = exit_input;
     } catch (const TimeLimit& t) {
       status = exit_time_limit;
