@@ -142,3 +142,61 @@ TEST(FaultTable, EveryDeckHasExpectationsAndEveryRowADeck) {
 
 }  // namespace
 }  // namespace dynalist::testing
+
+namespace dynalist::testing {
+namespace {
+
+// "Refused before anything is allocated": NJ=5000 is within the fixed limits, but its four
+// matrices (800 MB) do not fit the job card's CM250000; under a 400 MB address-space limit the
+// job must still end with the CM error (status 2), not with a failed allocation.
+TEST(Limits, FieldLengthIsCheckedBeforeTheMatricesAreAllocated) {
+  TempDir dir("limits");
+  std::string text = read_text(source_dir() / "legacy" / "table8-two-axle.deck");
+  const std::string from = " COMNAM=1.00,NJ=4,";
+  text.replace(text.find(from), from.size(), " COMNAM=1.00,NJ=5000,");
+  const fs::path deck = dir.path / "nj5000.deck";
+  write_text(deck, text);
+  const fs::path err = dir.path / "err.txt";
+  const std::string cmd = "sh -c \"ulimit -v 400000; exec '" + std::string(DYNALIST_BINARY) +
+                          "' run '" + deck.string() + "' --tape-dir '" + (dir.path / "t").string() +
+                          "' -o /dev/null\" 2>'" + err.string() + "'";
+  const int raw = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(raw));
+  EXPECT_EQ(WEXITSTATUS(raw), 2) << read_text(err);
+  EXPECT_NE(
+      read_text(err).find(deck.string() +
+                          ":14:14: error: NJ=5000, NCON+NRIGS+NFREE=4: AMASS, DAMP, STIFF and PHI "
+                          "take 75020000 60-bit words, more than the field length"),
+      std::string::npos)
+      << read_text(err);
+}
+
+}  // namespace
+}  // namespace dynalist::testing
+
+namespace dynalist::testing {
+namespace {
+
+// Without a job card only the fixed limits apply, and NJ=5000 is within them: under the same
+// 400 MB limit the allocation fails, and that is a clear error with status 2, not a crash.
+TEST(Limits, OutOfMemoryIsAnErrorNotACrash) {
+  TempDir dir("limits");
+  const auto table8 = read_text(source_dir() / "legacy" / "table8-two-axle.deck");
+  std::string text = table8.substr(table8.find("7/8/9\n") + 6);  // DYNALIST input only
+  const std::string from = " COMNAM=1.00,NJ=4,";
+  text.replace(text.find(from), from.size(), " COMNAM=1.00,NJ=5000,");
+  const fs::path deck = dir.path / "nj5000.deck";
+  write_text(deck, text);
+  const fs::path err = dir.path / "err.txt";
+  const std::string cmd = "sh -c \"ulimit -v 400000; exec '" + std::string(DYNALIST_BINARY) +
+                          "' run '" + deck.string() + "' --tape-dir '" + (dir.path / "t").string() +
+                          "' -o /dev/null\" 2>'" + err.string() + "'";
+  const int raw = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(raw));
+  EXPECT_EQ(WEXITSTATUS(raw), 2) << read_text(err);
+  EXPECT_NE(read_text(err).find(deck.string() + ": error: out of memory"), std::string::npos)
+      << read_text(err);
+}
+
+}  // namespace
+}  // namespace dynalist::testing
