@@ -146,10 +146,24 @@ TEST(FaultTable, EveryDeckHasExpectationsAndEveryRowADeck) {
 namespace dynalist::testing {
 namespace {
 
+// ASan reserves terabytes of address space for its shadow memory: under `ulimit -v` a
+// sanitized binary cannot even start, so these two tests run in the ordinary builds only.
+bool sanitized_build() {
+#if defined(__SANITIZE_ADDRESS__)
+  return true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+  return true;
+#endif
+#endif
+  return false;
+}
+
 // "Refused before anything is allocated": NJ=5000 is within the fixed limits, but its four
 // matrices (800 MB) do not fit the job card's CM250000; under a 400 MB address-space limit the
 // job must still end with the CM error (status 2), not with a failed allocation.
 TEST(Limits, FieldLengthIsCheckedBeforeTheMatricesAreAllocated) {
+  if (sanitized_build()) GTEST_SKIP() << "no address-space limit under ASan";
   TempDir dir("limits");
   std::string text = read_text(source_dir() / "legacy" / "table8-two-axle.deck");
   const std::string from = " COMNAM=1.00,NJ=4,";
@@ -180,6 +194,7 @@ namespace {
 // Without a job card only the fixed limits apply, and NJ=5000 is within them: under the same
 // 400 MB limit the allocation fails, and that is a clear error with status 2, not a crash.
 TEST(Limits, OutOfMemoryIsAnErrorNotACrash) {
+  if (sanitized_build()) GTEST_SKIP() << "no address-space limit under ASan";
   TempDir dir("limits");
   const auto table8 = read_text(source_dir() / "legacy" / "table8-two-axle.deck");
   std::string text = table8.substr(table8.find("7/8/9\n") + 6);  // DYNALIST input only
