@@ -29,6 +29,7 @@ std::optional<Tape> TapeDirectory::load(const std::optional<Pending>& pending, c
   if (pending) return pending->tape;
   std::error_code ec;
   if (!fs::exists(path, ec)) return std::nullopt;
+  if (fs::is_directory(path, ec)) throw TapeError(path, 0, "this is a directory, not a tape");
   Tape t = read_tape(path);
   if (t.kind != kind) {
     throw TapeError(

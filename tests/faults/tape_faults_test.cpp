@@ -122,6 +122,12 @@ TEST_F(TapeFaults, TapeOfTheOtherKind) {
   expect_error(read_back(), "header record: this is an edited tape; expected component-data");
 }
 
+TEST_F(TapeFaults, DirectoryWhereTheTapeShouldBe) {
+  fs::remove(component_tape());
+  fs::create_directory(component_tape());
+  expect_error(read_back(), "header record: this is a directory, not a tape");
+}
+
 TEST_F(TapeFaults, TapeDirectoryThatCannotBeCreated) {
   // As root permissions do not stop a write: a tape directory whose parent is a regular file
   // cannot be created by anyone.
