@@ -1,6 +1,7 @@
 #include "cli/job.hpp"
 
 #include <sys/resource.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -253,6 +254,22 @@ void report_out_of_memory(diag::Sink& sink, diag::SourceRef where, const std::st
   }
 }
 
+// Why `path` cannot be written, or empty: its directory missing or not writable, or a
+// directory in its place. An empty path (standard output) and /dev/null are fine.
+std::string unwritable(const std::string& path) {
+  if (path.empty()) return {};
+  std::error_code ec;
+  const fs::path p(path);
+  if (fs::is_directory(p, ec)) return "it is a directory";
+  if (fs::exists(p, ec))
+    return ::access(path.c_str(), W_OK) == 0 ? std::string() : "permission denied";
+  const fs::path parent = p.parent_path().empty() ? fs::path(".") : p.parent_path();
+  if (!fs::is_directory(parent, ec)) return "the directory " + parent.string() + " does not exist";
+  if (::access(parent.c_str(), W_OK) != 0)
+    return "the directory " + parent.string() + " is not writable";
+  return {};
+}
+
 // The CM rule of deck/limits.hpp for a JSON model (a deck is checked as it is read, before
 // its matrices are allocated; a JSON model's matrices are in the file already).
 void check_json_field_length(const deck::Run& run, diag::Sink& sink) {
@@ -289,6 +306,14 @@ int run_job(const RunOptions& options, std::ostream& err) {
   int status = exit_ok;
   std::optional<LoadedJob> job;
   std::string dayfile_status = "JOB COMPLETED";
+  // A listing or results file that could not be written at the end would fail a job whose
+  // tapes were already committed: find out first.
+  for (const std::string* out : {&options.listing_out, &options.results_json}) {
+    if (const std::string why = unwritable(*out); !why.empty()) {
+      err << *out << ": error: cannot write the file: " << why << " (the job was not run)\n";
+      return exit_input;
+    }
+  }
   try {
     job = load_job(options.input, options.read, sink);
     if (job->kind == InputKind::json) check_json_field_length(job->run, sink);

@@ -128,6 +128,21 @@ TEST_F(TapeFaults, DirectoryWhereTheTapeShouldBe) {
   expect_error(read_back(), "header record: this is a directory, not a tape");
 }
 
+// A job whose listing could not be written at the end would fail after committing its tapes:
+// the destination is checked first, and another deck's tapes are not written over these.
+TEST_F(TapeFaults, UnwritableListingStopsTheJobBeforeItsTapes) {
+  before = snapshot(tapes);
+  const auto other = source_dir() / "legacy" / "fig1-two-mass.deck";
+  const auto r = run_dynalist("run '" + other.string() + "' --tape-dir '" + tapes.string() +
+                                  "' -o '" + (dir.path / "no-such-dir" / "l.txt").string() + "'",
+                              dir.path);
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("no-such-dir/l.txt: error: cannot write the file: the directory"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(snapshot(tapes), before);
+}
+
 TEST_F(TapeFaults, TapeDirectoryThatCannotBeCreated) {
   // As root permissions do not stop a write: a tape directory whose parent is a regular file
   // cannot be created by anyone.
