@@ -7,6 +7,7 @@
 #include <atomic>
 #include <csignal>
 #include <memory>
+#include <optional>
 
 namespace dynalist::cli::time_limit {
 
@@ -16,6 +17,8 @@ std::atomic<Fallback*> g_fallback{nullptr};
 // The fallback replaced last is kept one more generation: SIGXCPU may be taken by another
 // thread (OpenBLAS workers) that loaded the pointer just before the swap.
 std::unique_ptr<Fallback> g_retired;
+// The soft limit before the first arm(), restored by disarm().
+std::optional<rlim_t> g_saved_soft;
 
 void write_all(int fd, const std::string& text) {
   const char* p = text.data();
@@ -49,13 +52,21 @@ void arm(long long seconds) {
   sa.sa_handler = on_cpu_limit;
   sigemptyset(&sa.sa_mask);
   ::sigaction(SIGXCPU, &sa, nullptr);
+  // Already past T (a program running jobs in one process): the job runner's own check
+  // stops the job before its first step, with the whole listing.
+  rusage ru{};
+  ::getrusage(RUSAGE_SELF, &ru);
+  const double used = static_cast<double>(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
+                      static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec) * 1e-6;
+  if (used >= static_cast<double>(seconds)) return;
   rlimit lim{};
-  ::getrlimit(RLIMIT_CPU, &lim);
+  if (::getrlimit(RLIMIT_CPU, &lim) != 0) return;
   const auto soft = static_cast<rlim_t>(seconds < 1 ? 1 : seconds);
   if (lim.rlim_max != RLIM_INFINITY && soft >= lim.rlim_max) return;  // a stricter limit rules
+  if (!g_saved_soft) g_saved_soft = lim.rlim_cur;
+  // The soft limit only: the kernel repeats SIGXCPU every second past it, and the hard limit
+  // is left alone so that a program running several jobs (a benchmark) is not bounded for good.
   lim.rlim_cur = soft;
-  const auto hard = static_cast<rlim_t>(soft + kHardGraceSeconds);
-  if (lim.rlim_max == RLIM_INFINITY || hard < lim.rlim_max) lim.rlim_max = hard;
   ::setrlimit(RLIMIT_CPU, &lim);
 }
 
@@ -67,6 +78,14 @@ void publish(Fallback fallback) {
 void disarm() {
   std::signal(SIGXCPU, SIG_IGN);
   g_retired.reset(g_fallback.exchange(nullptr));
+  if (g_saved_soft) {
+    rlimit lim{};
+    if (::getrlimit(RLIMIT_CPU, &lim) == 0) {
+      lim.rlim_cur = *g_saved_soft;
+      ::setrlimit(RLIMIT_CPU, &lim);
+    }
+    g_saved_soft.reset();
+  }
 }
 
 }  // namespace dynalist::cli::time_limit

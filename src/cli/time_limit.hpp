@@ -4,17 +4,15 @@
 // writes the listing as it stood at the start of the step, ended by the TIME LIMIT block
 // and dayfile the job runner prepared (publish), removes the job's temporary tapes, and
 // leaves with exit status 3. Everything the handler uses was built before the signal, so it
-// only calls write(2), open(2), unlink(2), rmdir(2) and _exit(2). The hard limit is set a
-// little above T (kHardGraceSeconds) so that a process that somehow ignores SIGXCPU is
-// still killed, never left running.
+// only calls write(2), open(2), unlink(2), rmdir(2) and _exit(2). Only the soft limit is
+// set (the kernel repeats SIGXCPU every second past it); disarm() restores it, so a program
+// that runs several jobs in one process is not bounded by the first job's T.
 #pragma once
 
 #include <string>
 #include <vector>
 
 namespace dynalist::cli::time_limit {
-
-inline constexpr long long kHardGraceSeconds = 10;
 
 // What the handler does if the limit strikes now.
 struct Fallback {
@@ -25,11 +23,13 @@ struct Fallback {
   std::string remove_directory;           // a tape directory the job created (rmdir if empty)
 };
 
-// Arms the limit at `seconds` of process CPU time (the kernel counts whole seconds).
+// Arms the limit at `seconds` of process CPU time (the kernel counts whole seconds); a
+// stricter limit already in force (ulimit -t) is left as it is.
 void arm(long long seconds);
 // Replaces what the handler would do (the previous fallback is freed after the swap).
 void publish(Fallback fallback);
-// The job is ending on its own: the handler is no longer wanted (SIGXCPU ignored).
+// The job is ending on its own: the handler is no longer wanted (SIGXCPU ignored, the soft
+// limit as it was before arm()).
 void disarm();
 
 }  // namespace dynalist::cli::time_limit
