@@ -62,7 +62,7 @@ void arm(long long seconds) {
   rlimit lim{};
   if (::getrlimit(RLIMIT_CPU, &lim) != 0) return;
   const auto soft = static_cast<rlim_t>(seconds < 1 ? 1 : seconds);
-  if (lim.rlim_max != RLIM_INFINITY && soft >= lim.rlim_max) return;  // a stricter limit rules
+  if (lim.rlim_cur != RLIM_INFINITY && soft >= lim.rlim_cur) return;  // a stricter limit rules
   if (!g_saved_soft) g_saved_soft = lim.rlim_cur;
   // The soft limit only: the kernel repeats SIGXCPU every second past it, and the hard limit
   // is left alone so that a program running several jobs (a benchmark) is not bounded for good.
