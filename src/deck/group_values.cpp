@@ -84,11 +84,12 @@ bool GroupValues::convert(const namelist::Value& v, const VarSpec& s, T& out) {
   return true;
 }
 
-std::optional<int> GroupValues::integer(const std::string& name) {
+template <class T>
+std::optional<T> GroupValues::scalar(const std::string& name) {
   auto it = items_.find(name);
   if (it == items_.end()) return std::nullopt;
   const VarSpec& s = *spec(name);
-  std::optional<int> result;
+  std::optional<T> result;
   const namelist::Item* previous = nullptr;
   for (const namelist::Item* item : it->second) {
     if (item->count() != 1) {
@@ -102,7 +103,7 @@ std::optional<int> GroupValues::integer(const std::string& name) {
                                        "); the later value stands");
     }
     previous = item;
-    int v = 0;
+    T v{};
     if (convert(item->values[0], s, v)) {
       result = v;
       origins_.set(name, 1, 1, item->values[0].where);
@@ -111,32 +112,9 @@ std::optional<int> GroupValues::integer(const std::string& name) {
   return result;
 }
 
-std::optional<double> GroupValues::real(const std::string& name) {
-  auto it = items_.find(name);
-  if (it == items_.end()) return std::nullopt;
-  const VarSpec& s = *spec(name);
-  std::optional<double> result;
-  const namelist::Item* previous = nullptr;
-  for (const namelist::Item* item : it->second) {
-    if (item->count() != 1) {
-      report_.error(item->values.size() > 1 ? item->values[1].where : item->where,
-                    name + " is a scalar: give one value, not " + std::to_string(item->count()));
-      continue;
-    }
-    if (previous) {
-      report_.warning(item->where, name + " is given again (first on card " +
-                                       std::to_string(previous->where.card) +
-                                       "); the later value stands");
-    }
-    previous = item;
-    double v = 0;
-    if (convert(item->values[0], s, v)) {
-      result = v;
-      origins_.set(name, 1, 1, item->values[0].where);
-    }
-  }
-  return result;
-}
+std::optional<int> GroupValues::integer(const std::string& name) { return scalar<int>(name); }
+
+std::optional<double> GroupValues::real(const std::string& name) { return scalar<double>(name); }
 
 long long GroupValues::vector_extent(const std::string& name) const {
   auto it = items_.find(name);

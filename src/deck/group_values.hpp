@@ -66,6 +66,8 @@ class GroupValues {
  private:
   template <class T>
   bool convert(const namelist::Value& v, const VarSpec& s, T& out);
+  template <class T>
+  std::optional<T> scalar(const std::string& name);
   bool subscripts_ok(const namelist::Item& item, const VarSpec& s);
 
   const namelist::Group& group_;
