@@ -119,35 +119,13 @@ EigenStatus RealGeneralizedEigenSolver::compute(const MatrixXd& a, const MatrixX
   return status_;
 }
 
-void RealGeneralizedEigenSolver::check_computed() const {
-  if (status_ == EigenStatus::not_computed) throw std::logic_error("eigensolver: not computed");
-}
-
-const VectorXcd& RealGeneralizedEigenSolver::eigenvalues() const {
-  check_computed();
-  return eigenvalues_;
-}
-
-const std::vector<bool>& RealGeneralizedEigenSolver::infinite() const {
-  check_computed();
-  return infinite_;
-}
-
-int RealGeneralizedEigenSolver::infinite_count() const {
-  check_computed();
-  int count = 0;
-  for (bool b : infinite_) count += b ? 1 : 0;
-  return count;
-}
-
 bool RealGeneralizedEigenSolver::pair_start(int j) const {
   check_computed();
   return alphai_(j) > 0.0 && j + 1 < n_;
 }
 
 const MatrixXd& RealGeneralizedEigenSolver::packed_eigenvectors() const {
-  check_computed();
-  if (!have_vectors_) throw std::logic_error("eigensolver: eigenvectors were not requested");
+  check_vectors();
   return vr_;
 }
 
@@ -157,8 +135,7 @@ int RealGeneralizedEigenSolver::pair_member(int j) const {
 }
 
 MatrixXcd RealGeneralizedEigenSolver::eigenvectors() const {
-  check_computed();
-  if (!have_vectors_) throw std::logic_error("eigensolver: eigenvectors were not requested");
+  check_vectors();
   MatrixXcd v(n_, n_);
   for (int j = 0; j < n_; ++j) {
     if (pair_start(j)) {
@@ -217,31 +194,37 @@ EigenStatus ComplexGeneralizedEigenSolver::compute(const MatrixXcd& a, const Mat
   return status_;
 }
 
-void ComplexGeneralizedEigenSolver::check_computed() const {
+const MatrixXcd& ComplexGeneralizedEigenSolver::eigenvectors() const {
+  check_vectors();
+  return vr_;
+}
+
+// ---- what both solvers share --------------------------------------------------------
+
+void GeneralizedEigenResult::check_computed() const {
   if (status_ == EigenStatus::not_computed) throw std::logic_error("eigensolver: not computed");
 }
 
-const VectorXcd& ComplexGeneralizedEigenSolver::eigenvalues() const {
+void GeneralizedEigenResult::check_vectors() const {
+  check_computed();
+  if (!have_vectors_) throw std::logic_error("eigensolver: eigenvectors were not requested");
+}
+
+const VectorXcd& GeneralizedEigenResult::eigenvalues() const {
   check_computed();
   return eigenvalues_;
 }
 
-const std::vector<bool>& ComplexGeneralizedEigenSolver::infinite() const {
+const std::vector<bool>& GeneralizedEigenResult::infinite() const {
   check_computed();
   return infinite_;
 }
 
-int ComplexGeneralizedEigenSolver::infinite_count() const {
+int GeneralizedEigenResult::infinite_count() const {
   check_computed();
   int count = 0;
   for (bool b : infinite_) count += b ? 1 : 0;
   return count;
-}
-
-const MatrixXcd& ComplexGeneralizedEigenSolver::eigenvectors() const {
-  check_computed();
-  if (!have_vectors_) throw std::logic_error("eigensolver: eigenvectors were not requested");
-  return vr_;
 }
 
 }  // namespace dynalist::numeric

@@ -30,17 +30,36 @@ const char* to_string(EigenStatus s);
 // size of the pencil. Default tolerance: 64 * n * machine epsilon.
 double default_infinite_tolerance(int n);
 
-class RealGeneralizedEigenSolver {
+// What both solvers hold after compute(): the status, the eigenvalues with their infinite
+// flags, and the LAPACK workspace bookkeeping. Accessors throw std::logic_error before compute().
+class GeneralizedEigenResult {
+ public:
+  EigenStatus status() const { return status_; }
+  int size() const { return n_; }
+  const VectorXcd& eigenvalues() const;  // alpha/beta, +inf where infinite(j)
+  const std::vector<bool>& infinite() const;
+  int infinite_count() const;
+  void set_infinite_tolerance(double t) { tolerance_ = t; }
+
+ protected:
+  void check_computed() const;
+  void check_vectors() const;
+  int n_ = 0;
+  int lwork_n_ = -1;  // the order lwork_ was queried for
+  int lwork_ = 0;
+  bool have_vectors_ = false;
+  double tolerance_ = -1.0;  // < 0: default
+  EigenStatus status_ = EigenStatus::not_computed;
+  VectorXcd eigenvalues_;
+  std::vector<bool> infinite_;
+};
+
+class RealGeneralizedEigenSolver : public GeneralizedEigenResult {
  public:
   // Solves A x = lambda B x. a and b are copied (LAPACK overwrites its input).
   EigenStatus compute(const MatrixXd& a, const MatrixXd& b, bool vectors = true);
-  EigenStatus status() const { return status_; }
-  int size() const { return n_; }
 
-  // alpha/beta; for an infinite eigenvalue the value is +inf (real) and infinite(j) is true.
-  const VectorXcd& eigenvalues() const;
-  const std::vector<bool>& infinite() const;
-  int infinite_count() const;
+  // Eigenvalues: alpha/beta; an infinite one is +inf (real) and infinite(j) is true.
   // Right eigenvectors as complex columns: LAPACK's packing of a complex pair
   // (columns j, j+1 = Re, Im) is unpacked, so column j+1 is exactly conj(column j).
   // Each column has max |re|+|im| = 1 (LAPACK's scaling).
@@ -54,51 +73,24 @@ class RealGeneralizedEigenSolver {
   // 0: real eigenvalue; +1: first member of a pair; -1: second member.
   int pair_member(int j) const;
 
-  void set_infinite_tolerance(double t) { tolerance_ = t; }
-
  private:
-  void check_computed() const;
-  int n_ = 0;
-  int lwork_n_ = -1;  // the order lwork_ was queried for
-  int lwork_ = 0;
-  bool have_vectors_ = false;
-  double tolerance_ = -1.0;  // < 0: default
-  EigenStatus status_ = EigenStatus::not_computed;
   MatrixXd a_, b_, vr_;
   VectorXd alphar_, alphai_, beta_;
   std::vector<double> work_;
-  VectorXcd eigenvalues_;
-  std::vector<bool> infinite_;
 };
 
-class ComplexGeneralizedEigenSolver {
+class ComplexGeneralizedEigenSolver : public GeneralizedEigenResult {
  public:
   // Solves A x = lambda B x.
   EigenStatus compute(const MatrixXcd& a, const MatrixXcd& b, bool vectors = true);
-  EigenStatus status() const { return status_; }
-  int size() const { return n_; }
 
-  const VectorXcd& eigenvalues() const;  // alpha/beta, +inf where infinite(j)
-  const std::vector<bool>& infinite() const;
-  int infinite_count() const;
   const MatrixXcd& eigenvectors() const;  // max |re|+|im| = 1 per column (LAPACK's scaling)
 
-  void set_infinite_tolerance(double t) { tolerance_ = t; }
-
  private:
-  void check_computed() const;
-  int n_ = 0;
-  int lwork_n_ = -1;
-  int lwork_ = 0;
-  bool have_vectors_ = false;
-  double tolerance_ = -1.0;
-  EigenStatus status_ = EigenStatus::not_computed;
   MatrixXcd a_, b_, vr_;
   VectorXcd alpha_, beta_;
   std::vector<std::complex<double>> work_;
   std::vector<double> rwork_;
-  VectorXcd eigenvalues_;
-  std::vector<bool> infinite_;
 };
 
 }  // namespace dynalist::numeric
