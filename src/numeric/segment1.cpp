@@ -10,6 +10,7 @@
 #include <cmath>
 #include <string>
 
+#include "numeric/component_modes.hpp"
 #include "numeric/eigen_bridge.hpp"
 #include "numeric/generalized_eigen.hpp"
 #include "numeric/root_order.hpp"
@@ -67,6 +68,49 @@ void normalise_mode(Eigen::Ref<VectorXcd> v) {
 
 }  // namespace
 
+void free_state_pencil(const deck::Component& c, MatrixXd& a, MatrixXd& b) {
+  const auto phi = view(c.phi);
+  const Eigen::Index nf = c.nfree, first_free = c.ncon + c.nrigs;
+  const MatrixXd phi_f = phi.middleCols(first_free, nf);
+  const MatrixXd mff = phi_f.transpose() * view(c.amass) * phi_f;
+  const MatrixXd cff = phi_f.transpose() * view(c.damp) * phi_f;
+  const MatrixXd kff = phi_f.transpose() * view(c.stiff) * phi_f;
+  build_state_form(mff, cff, kff, a, b);
+}
+
+void store_modes(ComponentData& out, const VectorXcd& values, MatrixXcd vectors,
+                 const std::vector<int>& member, const std::vector<bool>& infinite) {
+  const auto n = static_cast<int>(values.size());
+  for (int j = 0; j < n; ++j) {
+    normalise_mode(vectors.col(j));
+    if (member[static_cast<std::size_t>(j)] == 1) {
+      vectors.col(j + 1) = vectors.col(j).conjugate();
+      ++j;
+    }
+  }
+  std::vector<cdouble> finite;
+  std::vector<int> column;
+  out.dropped_infinite = 0;
+  for (int j = 0; j < n; ++j) {
+    if (infinite[static_cast<std::size_t>(j)]) {
+      ++out.dropped_infinite;
+    } else {
+      finite.push_back(values(j));
+      column.push_back(j);
+    }
+  }
+  const std::vector<int> order = mode_order(finite);
+  out.eigenvalues.clear();
+  out.eigenvalues.reserve(order.size());
+  MatrixXcd sorted(vectors.rows(), static_cast<Eigen::Index>(order.size()));
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    const auto src = static_cast<std::size_t>(order[k]);
+    out.eigenvalues.push_back(finite[src]);
+    sorted.col(static_cast<Eigen::Index>(k)) = vectors.col(column[src]);
+  }
+  out.eigenvectors = to_dense(sorted);
+}
+
 ComponentData compute_component_modes(const deck::Component& c, const deck::Origins& origins,
                                       diag::Sink& sink) {
   check_component(c, origins, sink);
@@ -83,15 +127,8 @@ ComponentData compute_component_modes(const deck::Component& c, const deck::Orig
   out.eigenvectors = ComplexMatrix(2 * c.nfree, 0);
   if (c.nfree == 0) return out;
 
-  const auto phi = view(c.phi);
-  const Eigen::Index nf = c.nfree, first_free = c.ncon + c.nrigs;
-  const MatrixXd phi_f = phi.middleCols(first_free, nf);
-  const MatrixXd mff = phi_f.transpose() * view(c.amass) * phi_f;
-  const MatrixXd cff = phi_f.transpose() * view(c.damp) * phi_f;
-  const MatrixXd kff = phi_f.transpose() * view(c.stiff) * phi_f;
   MatrixXd a, b;
-  build_state_form(mff, cff, kff, a, b);
-
+  free_state_pencil(c, a, b);
   RealGeneralizedEigenSolver solver;
   const EigenStatus st = solve_pencil(solver, a, b, true);
   if (st != EigenStatus::ok) {
@@ -99,36 +136,9 @@ ComponentData compute_component_modes(const deck::Component& c, const deck::Orig
                                          std::to_string(c.comnam) + " failed: " + to_string(st));
     sink.throw_if_errors();
   }
-  MatrixXcd vectors = solver.eigenvectors();
-  const VectorXcd& values = solver.eigenvalues();
-  const auto n = static_cast<int>(values.size());
-  for (int j = 0; j < n; ++j) {
-    normalise_mode(vectors.col(j));
-    if (solver.pair_start(j)) {
-      vectors.col(j + 1) = vectors.col(j).conjugate();
-      ++j;
-    }
-  }
-
-  std::vector<cdouble> finite;
-  std::vector<int> column;
-  for (int j = 0; j < n; ++j) {
-    if (solver.infinite()[static_cast<std::size_t>(j)]) {
-      ++out.dropped_infinite;
-    } else {
-      finite.push_back(values(j));
-      column.push_back(j);
-    }
-  }
-  const std::vector<int> order = mode_order(finite);
-  out.eigenvalues.reserve(order.size());
-  MatrixXcd sorted(2 * nf, static_cast<Eigen::Index>(order.size()));
-  for (std::size_t k = 0; k < order.size(); ++k) {
-    const auto src = static_cast<std::size_t>(order[k]);
-    out.eigenvalues.push_back(finite[src]);
-    sorted.col(static_cast<Eigen::Index>(k)) = vectors.col(column[src]);
-  }
-  out.eigenvectors = to_dense(sorted);
+  std::vector<int> member;
+  for (int j = 0; j < solver.size(); ++j) member.push_back(solver.pair_member(j));
+  store_modes(out, solver.eigenvalues(), solver.eigenvectors(), member, solver.infinite());
   return out;
 }
 

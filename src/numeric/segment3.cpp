@@ -1,22 +1,14 @@
 // Segment 3: component mode synthesis (METHOD.md, "Segment 3" to "Transformed
 // eigenvectors").
 //
-// Per instance k the local basis Z_k maps the instance's share of the system coordinates,
-// [v_i ; x_i ; eta_k], to its ordered state z_k = [v_nf ; v_f ; x_nf ; x_f]:
-//
-//     Z_k = | E_k  0    0     |     E_k: the instance's non-free coordinates in terms of
-//           | 0    0    Psi_v |          the independent non-free ones (coupling.hpp)
-//           | 0    E_k  0     |
-//           | 0    0    Psi_x |
-//
-// i.e. Z_k = T_k T_c,k of METHOD.md, and the instance adds Z_k^T A_k Z_k (plain transpose)
-// to the system. In the real form Psi's conjugate column pairs (psi, conj psi) are replaced
-// by (Re psi, Im psi): Z_k S with S non-singular, the same eigenvalues from a real pencil.
-// The eigenvector rebuild goes through z_k = Z_k w, so it does not depend on the basis.
+// The pencil is assembled by assembly.hpp; here it is equilibrated, solved (real form with
+// dggev when every kept pair is whole, complex with zggev otherwise), and its finite roots are
+// put in print order with their rebuilt, normalised eigenvectors and residuals.
 #include <cmath>
 #include <optional>
 #include <stdexcept>
 
+#include "numeric/assembly.hpp"
 #include "numeric/coupling.hpp"
 #include "numeric/equilibrate.hpp"
 #include "numeric/gemm.hpp"
@@ -29,102 +21,6 @@ namespace dynalist::numeric {
 
 namespace {
 
-// The kept modes as a real basis, or nothing if some conjugate pair is not whole.
-std::optional<MatrixXd> real_mode_basis(const ComponentData& c) {
-  const auto psi = view(c.eigenvectors);
-  const int m = c.mode_count();
-  MatrixXd basis(psi.rows(), m);
-  std::vector<bool> done(static_cast<std::size_t>(m), false);
-  for (int j = 0; j < m; ++j) {
-    if (done[static_cast<std::size_t>(j)]) continue;
-    const cdouble lj = c.eigenvalues[static_cast<std::size_t>(j)];
-    const double scale = psi.col(j).cwiseAbs().maxCoeff();
-    if (lj.imag() == 0.0) {
-      if (psi.col(j).imag().cwiseAbs().maxCoeff() > 1e-14 * scale) return std::nullopt;
-      basis.col(j) = psi.col(j).real();
-      done[static_cast<std::size_t>(j)] = true;
-      continue;
-    }
-    int partner = -1;
-    for (int p = j + 1; p < m && partner < 0; ++p) {
-      if (done[static_cast<std::size_t>(p)] ||
-          c.eigenvalues[static_cast<std::size_t>(p)] != std::conj(lj)) {
-        continue;
-      }
-      if ((psi.col(p) - psi.col(j).conjugate()).cwiseAbs().maxCoeff() <= 1e-13 * scale) {
-        partner = p;
-      }
-    }
-    if (partner < 0) return std::nullopt;
-    basis.col(j) = psi.col(j).real();
-    basis.col(partner) = psi.col(j).imag();
-    done[static_cast<std::size_t>(j)] = done[static_cast<std::size_t>(partner)] = true;
-  }
-  return basis;
-}
-
-template <class S>
-struct Assembled {
-  EigenMatrix<S> a, b;
-  std::vector<EigenMatrix<S>> basis;  // Z_k
-  std::vector<int> eta_offset;        // first system index of eta_k
-  int independent = 0;                // N_in
-};
-
-template <class S>
-Assembled<S> assemble(const Coupling& cp, const std::vector<EigenMatrix<S>>& psi) {
-  Assembled<S> out;
-  const int ni = static_cast<int>(cp.independent_nonfree.size());
-  out.independent = ni;
-  int size = 2 * ni;
-  for (const auto& p : psi) {
-    out.eta_offset.push_back(size);
-    size += static_cast<int>(p.cols());
-  }
-  out.a.setZero(size, size);
-  out.b.setZero(size, size);
-  std::vector<int> global;
-  for (std::size_t k = 0; k < cp.instances.size(); ++k) {
-    const Instance& inst = cp.instances[k];
-    const ComponentData& c = *inst.data;
-    const int n = inst.ordered, nn = inst.nonfree, nf = n - nn;
-    const int m = static_cast<int>(psi[k].cols());
-    const int local = 2 * ni + m;
-    const MatrixXd e = cp.nonfree_map(inst);
-    EigenMatrix<S> z = EigenMatrix<S>::Zero(2 * n, local);
-    z.block(0, 0, nn, ni) = e.cast<S>();
-    z.block(n, ni, nn, ni) = e.cast<S>();
-    if (m > 0) {
-      z.block(nn, 2 * ni, nf, m) = psi[k].topRows(nf);
-      z.block(n + nn, 2 * ni, nf, m) = psi[k].bottomRows(nf);
-    }
-
-    const auto phi = view(c.phi);
-    const MatrixXd mo = phi.transpose() * view(c.mass) * phi;
-    const MatrixXd co = phi.transpose() * view(c.damping) * phi;
-    const MatrixXd ko = phi.transpose() * view(c.stiffness) * phi;
-    MatrixXd ak, bk;
-    build_state_form(mo, co, ko, ak, bk);
-    const EigenMatrix<S> a_loc = z.transpose() * (ak.cast<S>() * z);
-    const EigenMatrix<S> b_loc = z.transpose() * (bk.cast<S>() * z);
-
-    global.resize(static_cast<std::size_t>(local));
-    for (int l = 0; l < local; ++l) {
-      global[static_cast<std::size_t>(l)] = l < 2 * ni ? l : out.eta_offset[k] + (l - 2 * ni);
-    }
-    for (int col = 0; col < local; ++col) {
-      const int gc = global[static_cast<std::size_t>(col)];
-      for (int row = 0; row < local; ++row) {
-        const int gr = global[static_cast<std::size_t>(row)];
-        out.a(gr, gc) += a_loc(row, col);
-        out.b(gr, gc) += b_loc(row, col);
-      }
-    }
-    out.basis.push_back(std::move(z));
-  }
-  return out;
-}
-
 // The solver's eigenvectors in its own storage, and how to read root j out of any product
 // X = M * V: dggev keeps a complex pair as two real columns (Re, Im), zggev is complex.
 struct Packing {
@@ -132,14 +28,7 @@ struct Packing {
 };
 
 VectorXcd unpack(const MatrixXd& x, Eigen::Index j, const Packing& p) {
-  switch (p.member[static_cast<std::size_t>(j)]) {
-    case 1:
-      return x.col(j).cast<cdouble>() + cdouble(0.0, 1.0) * x.col(j + 1).cast<cdouble>();
-    case -1:
-      return x.col(j - 1).cast<cdouble>() - cdouble(0.0, 1.0) * x.col(j).cast<cdouble>();
-    default:
-      return x.col(j).cast<cdouble>();
-  }
+  return packed_column(x, j, p.member[static_cast<std::size_t>(j)]);
 }
 VectorXcd unpack(const MatrixXcd& x, Eigen::Index j, const Packing&) {
   return x.col(j);
@@ -158,64 +47,6 @@ const MatrixXd& stored_vectors(const RealGeneralizedEigenSolver& s) {
 }
 const MatrixXcd& stored_vectors(const ComplexGeneralizedEigenSolver& s) {
   return s.eigenvectors();
-}
-
-// The spatial coordinates of all instances from the upper and the lower half of the state,
-// for every stored eigenvector column (all at once: a few matrix products).
-template <class S>
-void spatial_halves(const Coupling& cp, const Assembled<S>& sys, const EigenMatrix<S>& v,
-                    EigenMatrix<S>& upper, EigenMatrix<S>& lower) {
-  const int ni = sys.independent;
-  upper.resize(cp.spatial_total, v.cols());
-  lower.resize(cp.spatial_total, v.cols());
-  for (std::size_t k = 0; k < cp.instances.size(); ++k) {
-    const Instance& inst = cp.instances[k];
-    const auto& z = sys.basis[k];
-    const Eigen::Index m = z.cols() - 2 * ni;
-    EigenMatrix<S> vl(z.cols(), v.cols());
-    vl.topRows(2 * ni) = v.topRows(2 * ni);
-    vl.bottomRows(m) = v.middleRows(sys.eta_offset[k], m);
-    const EigenMatrix<S> state = product(z, vl);
-    const EigenMatrix<S> phi = view(inst.data->phi).template cast<S>();
-    upper.middleRows(inst.spatial_offset, inst.data->nj) =
-        product(phi, EigenMatrix<S>(state.topRows(inst.ordered)));
-    lower.middleRows(inst.spatial_offset, inst.data->nj) =
-        product(phi, EigenMatrix<S>(state.bottomRows(inst.ordered)));
-  }
-}
-
-// One root's spatial eigenvector: u = PHI [v_nf ; Psi_v eta] / lambda (the upper,
-// "velocity" half of the state), or with Rebuild::displacement u = PHI [x_nf ; Psi_x eta]
-// (the lower half).
-//
-// Zero roots. METHOD.md says to use the displacement half there, but with its matrices an
-// eigenvector is z = [y ; lambda y] (state_form.hpp): at lambda = 0 the lower half is zero
-// and the upper half carries the shape. Since the vector is normalised afterwards, the
-// division by lambda only scales it; so a zero root simply skips the division (the upper
-// half undivided is the limit of the velocity rebuild as lambda -> 0). Where the chosen
-// half is identically zero, the other half is used.
-VectorXcd rebuild(const VectorXcd& upper, const VectorXcd& lower, cdouble lambda, bool zero,
-                  bool velocity_half) {
-  const bool use_upper = velocity_half ? upper.squaredNorm() > 0.0 : !(lower.squaredNorm() > 0.0);
-  if (!use_upper) return lower;
-  return zero ? upper : VectorXcd(upper / lambda);
-}
-
-// Normalised on the component of largest modulus (the first such), set to exactly 1.
-std::vector<cdouble> normalised(const VectorXcd& u, int& dominant) {
-  Eigen::Index at = 0;
-  double best = -1.0;
-  for (Eigen::Index i = 0; i < u.size(); ++i) {
-    if (std::abs(u(i)) > best) best = std::abs(u(i)), at = i;
-  }
-  std::vector<cdouble> out(u.data(), u.data() + u.size());
-  dominant = static_cast<int>(at);
-  if (best > 0.0) {
-    const cdouble pivot = u(at);
-    for (auto& x : out) x /= pivot;
-    out[static_cast<std::size_t>(at)] = cdouble(1.0, 0.0);
-  }
-  return out;
 }
 
 template <class S, class Solver>

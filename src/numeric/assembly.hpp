@@ -1,0 +1,65 @@
+// Device: segment 3's assembly of the synthesized pencil and the rebuild of its eigenvectors
+// on the spatial coordinates (METHOD.md, "Segment 3" to "Transformed eigenvectors"), shared by
+// synthesize() (segment3.cpp) and the hunting sweep's continuation (hunt/continued_sweep.cpp),
+// which assembles the same pencil at every speed without going through the whole segment.
+//
+// Per instance k the local basis Z_k maps the instance's share of the system coordinates,
+// [v_i ; x_i ; eta_k], to its ordered state z_k = [v_nf ; v_f ; x_nf ; x_f]:
+//
+//     Z_k = | E_k  0    0     |     E_k: the instance's non-free coordinates in terms of
+//           | 0    0    Psi_v |          the independent non-free ones (coupling.hpp)
+//           | 0    E_k  0     |
+//           | 0    0    Psi_x |
+//
+// i.e. Z_k = T_k T_c,k of METHOD.md, and the instance adds Z_k^T A_k Z_k (plain transpose)
+// to the system. In the real form Psi's conjugate column pairs (psi, conj psi) are replaced
+// by (Re psi, Im psi): Z_k S with S non-singular, the same eigenvalues from a real pencil.
+// The eigenvector rebuild goes through z_k = Z_k w, so it does not depend on the basis.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "numeric/coupling.hpp"
+#include "numeric/eigen_bridge.hpp"
+
+namespace dynalist::numeric {
+
+// The kept modes as a real basis (Re psi, Im psi for each conjugate pair, in the columns of
+// the pair's two members), or nothing if some conjugate pair is not whole.
+std::optional<MatrixXd> real_mode_basis(const ComponentData& c);
+
+// The synthesized pencil (lambda A + B) w = 0 of METHOD.md and the bases that built it.
+template <class S>
+struct Assembled {
+  EigenMatrix<S> a, b;
+  std::vector<EigenMatrix<S>> basis;  // Z_k
+  std::vector<int> eta_offset;        // first system index of eta_k
+  int independent = 0;                // N_in
+};
+
+// psi[k]: instance k's kept modes (2*NFREE x m_k), real basis or complex modes.
+template <class S>
+Assembled<S> assemble(const Coupling& cp, const std::vector<EigenMatrix<S>>& psi);
+
+// The spatial coordinates of all instances from the upper and the lower half of the state,
+// for every column of v (system coordinates): a few matrix products.
+template <class S>
+void spatial_halves(const Coupling& cp, const Assembled<S>& sys, const EigenMatrix<S>& v,
+                    EigenMatrix<S>& upper, EigenMatrix<S>& lower);
+
+// One root's spatial eigenvector from its two halves (see assembly.cpp for zero roots):
+// u = upper / lambda (velocity_half, METHOD.md) or u = lower.
+VectorXcd rebuild(const VectorXcd& upper, const VectorXcd& lower, cdouble lambda, bool zero,
+                  bool velocity_half);
+
+// Column j of a product X = M * V with V in LAPACK's real packing of eigenvectors (dggev):
+// member 0 a real root, +1 the first of a pair (x = V(:,j) + i V(:,j+1)), -1 the second
+// (its conjugate).
+VectorXcd packed_column(const MatrixXd& x, Eigen::Index j, int member);
+
+// Normalised on the component of largest modulus (the first such), set to exactly 1;
+// `dominant` receives its index.
+std::vector<cdouble> normalised(const VectorXcd& u, int& dominant);
+
+}  // namespace dynalist::numeric

@@ -1,0 +1,26 @@
+// Segment 1's two halves, for callers that solve the free-coordinate pencil their own way (the
+// hunting sweep continues it from speed to speed instead of running QZ each time):
+// the pencil of a component, and the modes of its solution stored as segment 1 stores them.
+#pragma once
+
+#include <vector>
+
+#include "deck/model.hpp"
+#include "numeric/component_data.hpp"
+#include "numeric/eigen_bridge.hpp"
+
+namespace dynalist::numeric {
+
+// The 2*NFREE state pencil (lambda A + B) z = 0 of the component's free coordinates:
+// PHI_f^T (M, C, K) PHI_f in the state form of state_form.hpp.
+void free_state_pencil(const deck::Component& c, MatrixXd& a, MatrixXd& b);
+
+// Stores a solution of that pencil into `out` as segment 1 does: every mode normalised so
+// that its lower half's component of largest modulus is exactly 1, each conjugate pair's
+// second member set to the exact conjugate of the first, infinite roots dropped (counted),
+// the rest in mode order. member[j]: 0 real, +1 first of a pair (its partner is j + 1),
+// -1 second; vectors: complex columns (as RealGeneralizedEigenSolver::eigenvectors()).
+void store_modes(ComponentData& out, const VectorXcd& values, MatrixXcd vectors,
+                 const std::vector<int>& member, const std::vector<bool>& infinite);
+
+}  // namespace dynalist::numeric
