@@ -1,0 +1,84 @@
+// Device: the complete eigendecomposition of a real pencil (lambda A + B) x = 0 carried over
+// to a nearby pencil by Newton's method, in place of a new QZ. A speed sweep changes its
+// pencil a little from one speed to the next; QZ (dggev) costs some 60 n^3 flops of
+// rotations at any distance, while each Newton step here is six n x n matrix products, and
+// two to four steps reach rounding level from the previous speed's solution.
+//
+// What it holds: X (right eigenvectors, LAPACK's real packing: a conjugate pair lambda =
+// alpha + i beta, beta > 0, as columns (u, v) with x = u + i v; the pair's second member is
+// the conjugate) and W = (A X)^-1, so that E = -W B X is block diagonal with a 1 x 1 block
+// lambda per real root and a 2 x 2 block [[alpha, beta], [-beta, alpha]] per pair.
+//
+// One step for a new pencil: P = A X, Q = B X; W += W (I - P W) (Newton-Schulz); E = -W Q;
+// each diagonal block brought back to that canonical form by a 2 x 2 change of the pair's
+// columns; then X <- X (I + F), W <- (I - F) W, where F solves the block Sylvester equations
+// D_i F_ij - F_ij D_j = -E_ij (closed forms, see the .cpp). Quadratic convergence while the
+// perturbation is small against the gaps between eigenvalues. It reports not_converged
+// rather than guess when it is not (a root moving too far, two roots too close, a pair
+// turning into two real roots, a singular A): the caller then restarts from QZ.
+#pragma once
+
+#include <vector>
+
+#include "numeric/eigen_bridge.hpp"
+#include "numeric/generalized_eigen.hpp"
+
+namespace dynalist::numeric {
+
+enum class ContinuationStatus {
+  not_started,    // start() not called (or it refused: infinite roots)
+  converged,      // every root's residual at rounding level
+  not_converged,  // the starting point was too far; the held decomposition is stale
+};
+
+const char* to_string(ContinuationStatus s);
+
+class PencilContinuation {
+ public:
+  // Seeds from a QZ solution of the pencil (a, b): `qz` solved solve_pencil(qz, a, b, true).
+  // Returns false when QZ found infinite roots (the continuation needs A non-singular).
+  bool start(const RealGeneralizedEigenSolver& qz, const MatrixXd& a);
+
+  // Refines the held decomposition for the pencil (a, b), of the order start() was given.
+  ContinuationStatus compute(const MatrixXd& a, const MatrixXd& b);
+
+  ContinuationStatus status() const { return status_; }
+  int size() const { return static_cast<int>(x_.cols()); }
+  // lambda_j; a pair as (lambda, conj lambda), the member with positive imaginary part first.
+  const VectorXcd& eigenvalues() const { return values_; }
+  // 0 real root, +1 first member of a pair, -1 second (as RealGeneralizedEigenSolver).
+  int pair_member(int j) const { return member_[static_cast<std::size_t>(j)]; }
+  const std::vector<int>& pair_members() const { return member_; }
+  // X in the packing described above, and the complex columns it stands for.
+  const MatrixXd& packed_eigenvectors() const { return x_; }
+  MatrixXcd eigenvectors() const;
+
+  // A change of coordinates x_new = S x_old of the pencil between two compute() calls:
+  // rows [first, first + s.rows()) of X become S times themselves (S square), and W follows.
+  void change_coordinates(Eigen::Index first, const MatrixXd& s);
+
+  int iterations() const { return iterations_; }  // Newton steps of the last compute()
+  // Largest ||(lambda A + B) x|| / ((|lambda| ||A|| + ||B||) ||x||) of the last compute().
+  double residual() const { return residual_; }
+
+  void set_max_iterations(int n) { max_iterations_ = n; }
+  void set_residual_tolerance(double t) { residual_tolerance_ = t; }
+
+ private:
+  bool canonical_blocks();  // false if a pair's block has real eigenvalues
+  double newton_correction();
+  void normalise_columns();
+  void measure_residual(const MatrixXd& a, const MatrixXd& b);
+
+  MatrixXd x_, w_, p_, q_, e_, f_, tmp_;
+  std::vector<int> member_;
+  std::vector<Eigen::Index> block_;  // first column of each block (1 or 2 columns)
+  VectorXcd values_;
+  int iterations_ = 0;
+  int max_iterations_ = 8;
+  double residual_ = 0.0;
+  double residual_tolerance_ = 1e-12;
+  ContinuationStatus status_ = ContinuationStatus::not_started;
+};
+
+}  // namespace dynalist::numeric

@@ -1,0 +1,172 @@
+// PencilContinuation: Newton continuation of a real pencil's eigendecomposition, checked
+// against QZ on the new pencil (eigenvalues, residuals), and for its refusals.
+#include "numeric/pencil_continuation.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+
+#include "numeric/state_form.hpp"
+
+namespace dynalist::numeric {
+namespace {
+
+MatrixXd random_matrix(int n, std::mt19937& rng) {
+  std::normal_distribution<double> d;
+  MatrixXd m(n, n);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) m(i, j) = d(rng);
+  return m;
+}
+
+// A damped, non-symmetric structure in the state form of METHOD.md (as segment 1 sees it).
+void structure(int dof, std::mt19937& rng, MatrixXd& m, MatrixXd& c, MatrixXd& k) {
+  const MatrixXd r = random_matrix(dof, rng);
+  m = r * r.transpose() + dof * MatrixXd::Identity(dof, dof);
+  const MatrixXd s = random_matrix(dof, rng);
+  k = 10.0 * (s * s.transpose() + dof * MatrixXd::Identity(dof, dof)) + random_matrix(dof, rng);
+  c = 0.05 * random_matrix(dof, rng).cwiseAbs();
+}
+
+// Largest distance from each root of `got` to the nearest root of `want`, relative to |want|.
+double worst_root_error(const VectorXcd& got, const VectorXcd& want) {
+  double worst = 0.0;
+  for (Eigen::Index i = 0; i < want.size(); ++i) {
+    double best = INFINITY;
+    for (Eigen::Index j = 0; j < got.size(); ++j) best = std::min(best, std::abs(got(j) - want(i)));
+    worst = std::max(worst, best / std::max(1.0, std::abs(want(i))));
+  }
+  return worst;
+}
+
+struct Pencil {
+  MatrixXd a, b;
+};
+
+Pencil state_pencil(const MatrixXd& m, const MatrixXd& c, const MatrixXd& k) {
+  Pencil p;
+  build_state_form(m, c, k, p.a, p.b);
+  return p;
+}
+
+PencilContinuation started(const Pencil& p) {
+  RealGeneralizedEigenSolver qz;
+  EXPECT_EQ(solve_pencil(qz, p.a, p.b, true), EigenStatus::ok);
+  PencilContinuation cont;
+  EXPECT_TRUE(cont.start(qz, p.a));
+  return cont;
+}
+
+VectorXcd qz_roots(const Pencil& p) {
+  RealGeneralizedEigenSolver qz;
+  EXPECT_EQ(solve_pencil(qz, p.a, p.b, false), EigenStatus::ok);
+  return qz.eigenvalues();
+}
+
+TEST(PencilContinuation, SamePencilConvergesAtOnce) {
+  std::mt19937 rng(1);
+  MatrixXd m, c, k;
+  structure(10, rng, m, c, k);
+  const Pencil p = state_pencil(m, c, k);
+  PencilContinuation cont = started(p);
+  ASSERT_EQ(cont.compute(p.a, p.b), ContinuationStatus::converged);
+  EXPECT_LE(cont.iterations(), 2);
+  EXPECT_LT(cont.residual(), 1e-13);
+  EXPECT_LT(worst_root_error(cont.eigenvalues(), qz_roots(p)), 1e-12);
+}
+
+// A sweep: the damping grows step by step; every step is continued from the last one and
+// must give QZ's roots of the new pencil.
+TEST(PencilContinuation, FollowsASweepOfDamping) {
+  for (unsigned seed = 2; seed < 8; ++seed) {
+    std::mt19937 rng(seed);
+    MatrixXd m, c, k;
+    structure(12, rng, m, c, k);
+    const MatrixXd dc = 0.002 * random_matrix(12, rng);
+    PencilContinuation cont = started(state_pencil(m, c, k));
+    for (int step = 1; step <= 20; ++step) {
+      const Pencil p = state_pencil(m, c + step * dc, k);
+      ASSERT_EQ(cont.compute(p.a, p.b), ContinuationStatus::converged)
+          << "seed " << seed << " step " << step;
+      EXPECT_LT(cont.residual(), 1e-12);
+      EXPECT_LE(cont.iterations(), 5);
+      EXPECT_LT(worst_root_error(cont.eigenvalues(), qz_roots(p)), 1e-10);
+      // Every root of QZ is found once: the pair structure matches too.
+      EXPECT_LT(worst_root_error(qz_roots(p), cont.eigenvalues()), 1e-10);
+    }
+  }
+}
+
+TEST(PencilContinuation, EigenvectorsSatisfyThePencil) {
+  std::mt19937 rng(9);
+  MatrixXd m, c, k;
+  structure(8, rng, m, c, k);
+  PencilContinuation cont = started(state_pencil(m, c, k));
+  const Pencil p = state_pencil(m, 1.3 * c, k);
+  ASSERT_EQ(cont.compute(p.a, p.b), ContinuationStatus::converged);
+  const MatrixXcd x = cont.eigenvectors();
+  for (Eigen::Index j = 0; j < x.cols(); ++j) {
+    const cdouble l = cont.eigenvalues()(j);
+    const VectorXcd r = (l * p.a.cast<cdouble>() + p.b.cast<cdouble>()) * x.col(j);
+    EXPECT_LT(r.norm() / ((std::abs(l) * p.a.norm() + p.b.norm()) * x.col(j).norm()), 1e-12);
+    if (cont.pair_member(static_cast<int>(j)) == 1) {
+      EXPECT_GT(l.imag(), 0.0);
+      EXPECT_EQ(cont.eigenvalues()(j + 1), std::conj(l));
+    }
+  }
+}
+
+// A change of coordinates between two pencils (what a new component basis does to the
+// synthesized pencil): told about it, the continuation converges as if nothing happened.
+TEST(PencilContinuation, FollowsAChangeOfCoordinates) {
+  std::mt19937 rng(10);
+  MatrixXd m, c, k;
+  structure(9, rng, m, c, k);
+  const Pencil p0 = state_pencil(m, c, k);
+  PencilContinuation cont = started(p0);
+  MatrixXd s = MatrixXd::Identity(18, 18);
+  s.bottomRightCorner(10, 10) += 0.3 * random_matrix(10, rng);
+  const MatrixXd si = s.inverse();
+  const Pencil p1{si.transpose() * p0.a * si, si.transpose() * p0.b * si};
+  cont.change_coordinates(8, s.bottomRightCorner(10, 10));
+  ASSERT_EQ(cont.compute(p1.a, p1.b), ContinuationStatus::converged);
+  EXPECT_LE(cont.iterations(), 3);
+  EXPECT_LT(worst_root_error(cont.eigenvalues(), qz_roots(p0)), 1e-10);
+}
+
+// Too far: a different pencil altogether. It must say so, not return some roots.
+TEST(PencilContinuation, RefusesAPencilTooFarAway) {
+  std::mt19937 rng(11);
+  MatrixXd m, c, k;
+  structure(10, rng, m, c, k);
+  PencilContinuation cont = started(state_pencil(m, c, k));
+  MatrixXd m2, c2, k2;
+  structure(10, rng, m2, c2, k2);
+  const Pencil far = state_pencil(m2, c2, k2);
+  const ContinuationStatus st = cont.compute(far.a, far.b);
+  if (st == ContinuationStatus::converged) {
+    // Converging from far away is allowed only onto the right answer.
+    EXPECT_LT(worst_root_error(cont.eigenvalues(), qz_roots(far)), 1e-10);
+  } else {
+    EXPECT_EQ(st, ContinuationStatus::not_converged);
+  }
+}
+
+TEST(PencilContinuation, RefusesInfiniteRootsAndMisuse) {
+  std::mt19937 rng(12);
+  MatrixXd m, c, k;
+  structure(4, rng, m, c, k);
+  m.row(3).setZero();
+  m.col(3).setZero();  // a massless coordinate: infinite roots
+  const Pencil p = state_pencil(m, c, k);
+  RealGeneralizedEigenSolver qz;
+  ASSERT_EQ(solve_pencil(qz, p.a, p.b, true), EigenStatus::ok);
+  PencilContinuation cont;
+  EXPECT_FALSE(cont.start(qz, p.a));
+  EXPECT_EQ(cont.status(), ContinuationStatus::not_started);
+  EXPECT_THROW(cont.compute(p.a, p.b), std::logic_error);
+}
+
+}  // namespace
+}  // namespace dynalist::numeric
