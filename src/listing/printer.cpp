@@ -47,4 +47,8 @@ std::string Printer::text() const {
   return collected_.str();
 }
 
+std::string_view Printer::view() const {
+  return collected_.view();
+}
+
 }  // namespace dynalist::listing

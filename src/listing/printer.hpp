@@ -30,6 +30,10 @@ class Printer {
 
   // What was printed so far (collecting printer only; empty for a streaming one).
   std::string text() const;
+  // The same without a copy, valid until the next line (a listing can be tens of MB).
+  std::string_view view() const;
+  // True for a printer made with the ostream constructor.
+  bool streaming() const { return out_ != &collected_; }
   long long lines_printed() const { return lines_; }
   long long pages() const { return pages_; }
 
