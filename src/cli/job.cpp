@@ -51,8 +51,25 @@ std::string today() {
 
 // The job's time limit was passed: the CDC stopped the job with TIME LIMIT in the dayfile.
 struct TimeLimit {
-  int card;
+  diag::SourceRef where;  // the step's $START card, or its JSON value
 };
+
+void attach_card_images(std::vector<diag::Diagnostic>& all, const std::string& file,
+                        const std::vector<std::string>& images);
+
+listing::InputForm input_form(const LoadedJob& job) {
+  return job.kind == InputKind::json ? listing::InputForm::json : listing::InputForm::deck;
+}
+
+// The stderr line of a job stopped by its T, at the step's card (or JSON value).
+diag::Diagnostic time_limit_error(diag::SourceRef step, long long seconds) {
+  step.column = 0;  // the step as a whole
+  return {diag::Severity::error,
+          std::move(step),
+          "TIME LIMIT: the job card's T (" + std::to_string(seconds) +
+              " CPU seconds) was exceeded in the step of this card; the job is stopped",
+          {}};
+}
 
 // Runs the steps of one job, printing as it goes.
 class JobRunner {
@@ -94,7 +111,8 @@ class JobRunner {
     const auto& jc = job_.run.job.job;
     if (!jc || !jc->time_limit_seconds) return;
     listing::Printer tail;
-    listing::print_error_block(tail, current_card_, "TIME LIMIT: THE JOB CARD'S T WAS EXCEEDED");
+    listing::print_error_block(tail, input_form(job_), current_where_,
+                               "TIME LIMIT: THE JOB CARD'S T WAS EXCEEDED");
     listing::print_dayfile(
         tail, job_.run.job,
         options_.reproducible ? 0.0 : static_cast<double>(*jc->time_limit_seconds),
@@ -102,10 +120,12 @@ class JobRunner {
     time_limit::Fallback f;
     f.listing = p_.text() + tail.text();
     f.listing_path = options_.listing_out;
-    f.message = options_.input + ":" + std::to_string(current_card_) +
-                ": error: TIME LIMIT: the job card's T (" +
-                std::to_string(*jc->time_limit_seconds) +
-                " CPU seconds) was exceeded in the step of this card; the job is stopped\n";
+    // Every diagnostic so far (the deck's, the earlier steps', this step's up to here), then
+    // the TIME LIMIT line: what standard error would have carried had the job ended normally.
+    std::vector<diag::Diagnostic> so_far = sink_.all();
+    so_far.push_back(time_limit_error(current_where_, *jc->time_limit_seconds));
+    attach_card_images(so_far, options_.input, job_.card_images);
+    for (const auto& d : so_far) f.message += diag::format(d);
     for (const auto& t : tapes_.temporaries()) f.remove_files.push_back(t.string());
     if (tapes_.created_directory()) f.remove_directory = tapes_.directory().string();
     time_limit::publish(std::move(f));
@@ -115,7 +135,7 @@ class JobRunner {
     const auto& jc = job_.run.job.job;
     if (jc && jc->time_limit_seconds &&
         cpu_seconds() > static_cast<double>(*jc->time_limit_seconds)) {
-      throw TimeLimit{step.where.card};
+      throw TimeLimit{step.where};
     }
   }
 
@@ -221,10 +241,10 @@ void attach_card_images(std::vector<diag::Diagnostic>& all, const std::string& f
   }
 }
 
-std::string first_error_message(const diag::Sink& sink, int* card) {
+std::string first_error_message(const diag::Sink& sink, diag::SourceRef* where) {
   for (const auto& d : sink.all()) {
     if (d.severity == diag::Severity::error) {
-      *card = d.where.card;
+      *where = d.where;
       return d.message;
     }
   }
@@ -358,13 +378,23 @@ int run_job(const RunOptions& options, std::ostream& err) {
     } catch (const TimeLimit& t) {
       status = exit_time_limit;
       dayfile_status = "TIME LIMIT";
-      listing::print_error_block(printer, t.card, "TIME LIMIT: THE JOB CARD'S T WAS EXCEEDED");
+      listing::print_error_block(printer, input_form(*job), t.where,
+                                 "TIME LIMIT: THE JOB CARD'S T WAS EXCEEDED");
+      const auto& jc = job->run.job.job;
+      const diag::Diagnostic d =
+          time_limit_error(t.where, jc ? jc->time_limit_seconds.value_or(0) : 0);
+      try {
+        sink.error(d.where, d.message);
+      } catch (const diag::InputError&) {
+        // cannot happen (a job with errors does not run), and the block is printed regardless
+      }
     }
   }
   if (status == exit_input) {
-    int card = 0;
-    std::string why = first_error_message(sink, &card);
-    listing::print_error_block(printer, card, why.empty() ? "INPUT ERROR" : why);
+    diag::SourceRef where{options.input, 0, 0, {}};
+    std::string why = first_error_message(sink, &where);
+    listing::print_error_block(printer, input_form(shown), where,
+                               why.empty() ? "INPUT ERROR" : why);
     dayfile_status = "JOB STOPPED: INPUT ERROR";
   }
 

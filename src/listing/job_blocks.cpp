@@ -59,6 +59,25 @@ void print_deck_echo(Printer& p, const std::vector<std::string>& card_images) {
   p.skip(format_i(number, 5) + " CARDS READ.");  // (1H0,I5,12H CARDS READ.)
 }
 
+namespace {
+
+void print_reason(Printer& p, const std::string& why) {
+  const std::vector<std::string> lines = wrap(upper_printable(why), kMessageWidth);
+  for (std::size_t k = 0; k < lines.size(); ++k) {
+    p.single((k == 0 ? "REASON  " : "        ") + lines[k]);  // (1H ,8HREASON  ,A)
+  }
+}
+
+// A label and a text wrapped under it (case kept), no wider than the REASON lines.
+void print_labelled(Printer& p, const std::string& label, const std::string& text) {
+  const std::size_t width = kMessageWidth + std::string("REASON  ").size() - label.size();
+  const std::vector<std::string> lines = wrap(printable(text), width);
+  for (std::size_t k = 0; k < lines.size(); ++k)
+    p.single((k == 0 ? label : std::string(label.size(), ' ')) + lines[k]);
+}
+
+}  // namespace
+
 void print_error_block(Printer& p, int card, std::string why) {
   p.skip(kStars);  // (1H0,100(1H*))
   if (card > 0) {
@@ -66,10 +85,23 @@ void print_error_block(Printer& p, int card, std::string why) {
   } else {
     p.single("JOB STOPPED (CARD NOT KNOWN)");
   }
-  const std::vector<std::string> lines = wrap(upper_printable(why), kMessageWidth);
-  for (std::size_t k = 0; k < lines.size(); ++k) {
-    p.single((k == 0 ? "REASON  " : "        ") + lines[k]);  // (1H ,8HREASON  ,A)
+  print_reason(p, why);
+  p.single(kStars);
+}
+
+void print_error_block(Printer& p, InputForm form, const diag::SourceRef& where, std::string why) {
+  if (form == InputForm::deck) {
+    print_error_block(p, where.card, std::move(why));
+    return;
   }
+  p.skip(kStars);  // (1H0,100(1H*))
+  if (!where.json_path.empty()) {
+    print_labelled(p, "JOB STOPPED AT JSON VALUE ", where.json_path);  // (1H ,26H...,A)
+  } else {
+    p.single("JOB STOPPED IN THE JSON MODEL (NO VALUE NAMED)");
+  }
+  if (!where.file.empty()) print_labelled(p, "MODEL   ", where.file);  // (1H ,8HMODEL   ,A)
+  print_reason(p, why);
   p.single(kStars);
 }
 

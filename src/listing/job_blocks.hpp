@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "deck/model.hpp"
+#include "diag/diagnostic.hpp"
 #include "listing/printer.hpp"
 
 namespace dynalist::listing {
@@ -23,6 +24,19 @@ void print_deck_echo(Printer& p, const std::vector<std::string>& card_images);
 
 // "JOB STOPPED AT CARD n" and the reason (upper case, wrapped); card <= 0: not known.
 void print_error_block(Printer& p, int card, std::string why);
+
+// The form of the job's input: the error block names a card of a deck, a value of a model.
+enum class InputForm { deck, json };
+
+// The error block at `where`. A deck: as above, by card. A JSON model has no cards: the block
+// names the JSON pointer of the value at fault and the model file, e.g.
+//     JOB STOPPED AT JSON VALUE /steps/2/component/nj
+//     MODEL   /jobs/tvs14.json
+//     REASON  ...
+// or "JOB STOPPED IN THE JSON MODEL (NO VALUE NAMED)" for an error about the file as a whole
+// (not valid JSON: the reason then carries the parser's line and column). The pointer and file
+// are printed as given (JSON keys are case-sensitive), the reason in capitals.
+void print_error_block(Printer& p, InputForm form, const diag::SourceRef& where, std::string why);
 
 // The dayfile: control cards with a time stamp column, the status lines ('\n' separates
 // several), the field length, and last the CPU line

@@ -3,7 +3,8 @@
 // expectations, every deck must keep the general promises: an exit status of 0, 2 or 3 and
 // never a crash or an internal error; on status 2 an error block and a dayfile saying the job
 // stopped, no tape left behind, and every error that names a card and column printed with the
-// card image and a caret under that column.
+// card image and a caret under that column. A JSON model (decks/*.json) is run the same way;
+// its errors and its error block name the JSON pointer of the value at fault and the file.
 #include <gtest/gtest.h>
 
 #include <set>
@@ -99,10 +100,20 @@ TEST_P(FaultDeck, AnswersAsTheTableSays) {
     } else if (e.kind == "errors") {
       EXPECT_EQ(errors, std::stoi(e.where));
     } else if (e.kind == "stop") {
-      const std::string line =
-          e.where == "-" ? std::string("JOB STOPPED (CARD NOT KNOWN)")
-                         : "JOB STOPPED AT CARD" + std::string(6 - e.where.size(), ' ') + e.where;
+      const bool json = deck.extension() == ".json";
+      std::string line;
+      if (json)  // a JSON model has no cards: the block names the value and the model file
+        line = (e.where == "-" ? std::string("JOB STOPPED IN THE JSON MODEL (NO VALUE NAMED)")
+                               : " JOB STOPPED AT JSON VALUE " + e.where) +
+               "\n MODEL   " + deck.string() + "\n";
+      else
+        line = e.where == "-"
+                   ? std::string("JOB STOPPED (CARD NOT KNOWN)")
+                   : "JOB STOPPED AT CARD" + std::string(6 - e.where.size(), ' ') + e.where;
       EXPECT_NE(out.find(line), std::string::npos) << line << "\n" << out;
+      if (json) {
+        EXPECT_EQ(out.find("CARD NOT KNOWN"), std::string::npos) << "a JSON model has no cards";
+      }
     } else if (e.kind == "listing") {
       EXPECT_NE(out.find(e.text), std::string::npos) << e.text << "\n" << out;
     } else if (e.kind == "error" || e.kind == "warning" || e.kind == "note") {

@@ -5,10 +5,11 @@
 //
 //   status   where = the exit status
 //   error    a diagnostic `DECK:CARD:COLUMN: error: ...` whose message contains text;
-//   warning  where = CARD:COLUMN, CARD (any column) or - (no card: the file as a whole)
-//   note
+//   warning  where = CARD:COLUMN, CARD (any column) or - (no card: the file as a whole);
+//   note     for a JSON model (decks/*.json) where = the JSON pointer (`MODEL:/steps/0/nj:`)
 //   errors   where = how many error lines standard error holds, exactly
-//   stop     where = the card the listing's error block names (JOB STOPPED AT CARD n), or -
+//   stop     where = the card the listing's error block names (JOB STOPPED AT CARD n), or -;
+//            for a JSON model the pointer (JOB STOPPED AT JSON VALUE /...) or - (the whole file)
 //   listing  text must appear in the listing
 //
 // Blank lines and lines starting with # are comments.
@@ -56,6 +57,7 @@ inline FaultTable read_fault_table(const std::filesystem::path& path) {
 struct DiagnosticLine {
   std::string severity;
   std::optional<int> card, column;
+  std::string json_path;  // a JSON model's diagnostics name a JSON pointer instead
   std::string message;
   std::vector<std::string> below;  // the "  ..." lines that follow it
 };
@@ -66,6 +68,7 @@ inline std::vector<DiagnosticLine> parse_diagnostics(const std::string& err,
   std::vector<DiagnosticLine> out;
   std::stringstream ss(err);
   const std::regex head("^(?::([0-9]+))?(?::([0-9]+))?: (error|warning|note): (.*)$");
+  const std::regex json_head("^:(/[^ ]*): (error|warning|note): (.*)$");
   for (std::string line; std::getline(ss, line);) {
     if (line.rfind("  ", 0) == 0 && !out.empty()) {
       out.back().below.push_back(line);
@@ -74,8 +77,15 @@ inline std::vector<DiagnosticLine> parse_diagnostics(const std::string& err,
     if (line.rfind(file, 0) != 0) continue;
     std::smatch m;
     const std::string rest = line.substr(file.size());
-    if (!std::regex_match(rest, m, head)) continue;
     DiagnosticLine d;
+    if (std::regex_match(rest, m, json_head)) {
+      d.json_path = m[1];
+      d.severity = m[2];
+      d.message = m[3];
+      out.push_back(std::move(d));
+      continue;
+    }
+    if (!std::regex_match(rest, m, head)) continue;
     if (m[1].matched) d.card = std::stoi(m[1]);
     if (m[2].matched) d.column = std::stoi(m[2]);
     d.severity = m[3];
@@ -87,7 +97,8 @@ inline std::vector<DiagnosticLine> parse_diagnostics(const std::string& err,
 
 // Does diagnostic d sit where `where` (CARD:COLUMN, CARD or -) says?
 inline bool at_place(const DiagnosticLine& d, const std::string& where) {
-  if (where == "-") return !d.card.has_value();
+  if (where == "-") return !d.card.has_value() && d.json_path.empty();
+  if (where.front() == '/') return d.json_path == where;
   const auto colon = where.find(':');
   const int card = std::stoi(where.substr(0, colon));
   if (!d.card || *d.card != card) return false;

@@ -5,6 +5,7 @@
 // dayfile, the temporary tape of the earlier step removed, the earlier job's tapes intact.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <map>
 #include <sstream>
@@ -112,6 +113,52 @@ TEST(TimeLimit, LongEigensolveListingOnStandardOutput) {
   EXPECT_NE(r.out.find("REASON  TIME LIMIT"), std::string::npos);
   EXPECT_NE(r.out.find("1DAYFILE"), std::string::npos);
   EXPECT_FALSE(fs::exists(dir.path / "t")) << "the tape directory the job created is removed again";
+}
+
+// What standard error would have carried had the job ended normally reaches it when the limit
+// strikes inside a step too, ahead of the TIME LIMIT line: the deck's own warnings (here a
+// value given twice in the interrupted step) and those of the steps already run (the first
+// step's NEWTAP=1 with no component data file to append to, found at run time).
+TEST(TimeLimit, WarningsBeforeTheLimitAreNotLost) {
+  TempDir dir("time-limit");
+  int card = 0;
+  std::string text = long_job(600, &card);
+  const auto card_at = [&text](std::size_t pos) {
+    return static_cast<int>(
+               std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(pos), '\n')) +
+           1;
+  };
+  const std::string first_start = " $START NTYPE=1,NEWTAP=0,";  // table8's card 11
+  ASSERT_EQ(card_at(text.find(first_start)), 5);
+  text.replace(text.find(first_start), first_start.size(), " $START NTYPE=1,NEWTAP=1,");
+  const std::string twice = " ISYMC=1,ISYMC=1,\n";
+  text.insert(text.find(" PHI(600,1)=1,"), twice);
+  const int twice_card = card_at(text.find(twice));
+  const fs::path deck = dir.path / "long.deck";
+  write_text(deck, text);
+  const auto r =
+      run_dynalist("run '" + deck.string() + "' --tape-dir '" + (dir.path / "t").string() +
+                       "' -o '" + (dir.path / "l.txt").string() + "'",
+                   dir.path);
+  ASSERT_EQ(r.status, 3) << r.err;
+  const std::string d = deck.string();
+  const auto newtap = r.err.find(d + ":5:");
+  const auto given_twice = r.err.find(d + ":" + std::to_string(twice_card) + ":");
+  const auto limit = r.err.find(d + ":" + std::to_string(card) + ": error: TIME LIMIT");
+  ASSERT_NE(limit, std::string::npos) << r.err;
+  ASSERT_NE(newtap, std::string::npos) << "the first step's warning was lost:\n" << r.err;
+  ASSERT_NE(given_twice, std::string::npos) << "the deck's warning was lost:\n" << r.err;
+  EXPECT_NE(r.err.find("warning: NEWTAP asks to append", newtap), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("  $START NTYPE=1,NEWTAP=1,", newtap), std::string::npos)
+      << "the warning shows its card:\n"
+      << r.err;
+  const std::string twice_line =
+      r.err.substr(given_twice, r.err.find('\n', given_twice) - given_twice);
+  EXPECT_NE(twice_line.find(": warning: "), std::string::npos) << twice_line;
+  EXPECT_NE(twice_line.find("ISYMC"), std::string::npos) << twice_line;
+  EXPECT_LT(newtap, limit);
+  EXPECT_LT(given_twice, limit);
+  EXPECT_NE(r.err.find("note: character set"), std::string::npos) << "notes too:\n" << r.err;
 }
 
 // T is octal on the card: T10 is 8 seconds, and a job well inside it is not disturbed.
