@@ -5,10 +5,13 @@
 #include <cmath>
 #include <exception>
 #include <mutex>
+#include <optional>
 #include <stdexcept>
 #include <thread>
 
 #include "diag/diagnostic.hpp"
+#include "hunt/continued_solver.hpp"
+#include "numeric/gemm.hpp"
 #include "numeric/segments.hpp"
 
 namespace dynalist::hunt {
@@ -55,29 +58,43 @@ std::vector<ModeSample> VehicleModel::solve(double speed) const {
 }
 
 std::vector<SpeedModes> run_sweep(const VehicleModel& model, const std::vector<double>& speeds,
-                                  int threads, const SweepProgress& progress) {
+                                  int threads, const SweepProgress& progress, SweepSolver solver,
+                                  SweepStats* stats) {
+  numeric::use_single_threaded_blas();  // small products from our own threads
   const std::size_t n = speeds.size();
+  const std::size_t chunks = (n + sweep_chunk - 1) / sweep_chunk;
   std::vector<SpeedModes> out(n);
   if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const std::size_t workers =
-      std::min<std::size_t>(static_cast<std::size_t>(threads), std::max<std::size_t>(n, 1));
+      std::min<std::size_t>(static_cast<std::size_t>(threads), std::max<std::size_t>(chunks, 1));
   std::atomic<std::size_t> next{0}, done{0};
   std::atomic<bool> failed{false};
+  std::atomic<int> qz_starts{0}, newton{0};
   std::exception_ptr error;
   std::mutex error_mutex;
   auto work = [&] {
-    for (;;) {
-      const std::size_t k = next.fetch_add(1);
-      if (k >= n || failed.load()) return;
-      try {
-        out[k] = SpeedModes{speeds[k], model.solve(speeds[k])};
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(error_mutex);
-        if (!error) error = std::current_exception();
-        failed = true;
-        return;
+    try {
+      std::optional<ContinuedSolver> continued;
+      if (solver == SweepSolver::continuation) continued.emplace(model);
+      for (;;) {
+        const std::size_t c = next.fetch_add(1);
+        if (c >= chunks || failed.load()) break;
+        if (continued) continued->restart();
+        for (std::size_t k = c * sweep_chunk; k < std::min(n, (c + 1) * sweep_chunk); ++k) {
+          if (failed.load()) break;
+          out[k] = SpeedModes{speeds[k],
+                              continued ? continued->solve(speeds[k]) : model.solve(speeds[k])};
+          done.fetch_add(1);
+        }
       }
-      done.fetch_add(1);
+      if (continued) {
+        qz_starts += continued->qz_starts();
+        newton += continued->newton_iterations();
+      }
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(error_mutex);
+      if (!error) error = std::current_exception();
+      failed = true;
     }
   };
   std::vector<std::thread> pool;
@@ -91,6 +108,10 @@ std::vector<SpeedModes> run_sweep(const VehicleModel& model, const std::vector<d
   for (auto& t : pool) t.join();
   if (error) std::rethrow_exception(error);
   if (progress) progress(n, n);
+  if (stats) {
+    stats->qz_starts = qz_starts.load();
+    stats->newton_iterations = newton.load();
+  }
   return out;
 }
 

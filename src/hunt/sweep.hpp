@@ -1,7 +1,8 @@
 // The speed sweep: at every speed the vehicle is solved as DYNALIST would (segment 1 for the
 // truck at that speed, segment 2 keeping the chosen modes, segment 3 coupling front truck,
-// body and rear truck), in parallel over speeds. Every speed is an independent job writing
-// its own slot, so the result does not depend on the number of threads.
+// body and rear truck), in parallel over chunks of consecutive speeds. Every chunk is an
+// independent job writing its own slots, so the result does not depend on the number of
+// threads.
 #pragma once
 
 #include <cstddef>
@@ -27,6 +28,9 @@ class VehicleModel {
 
   const Vehicle& vehicle() const { return vehicle_; }
   int keep() const { return keep_; }
+  const numeric::ComponentData& body_modes() const { return body_; }
+  const deck::Segment2& edit_step() const { return edit_; }
+  const deck::Segment3& synthesis_step() const { return synthesis_; }
 
  private:
   Vehicle vehicle_;
@@ -42,9 +46,26 @@ std::vector<ModeSample> hunting_modes(const numeric::SynthesisResult& r);
 // Called on the calling thread about every 100 ms while the sweep runs, and once at the end.
 using SweepProgress = std::function<void(std::size_t done, std::size_t total)>;
 
+// How each speed is solved: continued from the previous speed (ContinuedSolver, the default;
+// QZ at the start of every chunk of speeds and wherever the continuation does not converge)
+// or by QZ at every speed (VehicleModel::solve), as the 1974 program would.
+enum class SweepSolver { continuation, qz };
+
+// Speeds are solved in chunks of this many consecutive grid points, each chunk from a QZ
+// start: the chunks, not the threads, decide where QZ runs, so any number of threads gives
+// the same bits.
+inline constexpr std::size_t sweep_chunk = 50;
+
+struct SweepStats {
+  int qz_starts = 0;          // QZ solutions of the continuation (truck and system)
+  int newton_iterations = 0;  // Newton steps of the continuation
+};
+
 // threads <= 0: std::thread::hardware_concurrency(). Exceptions of a worker are rethrown.
 std::vector<SpeedModes> run_sweep(const VehicleModel& model, const std::vector<double>& speeds,
-                                  int threads, const SweepProgress& progress = {});
+                                  int threads, const SweepProgress& progress = {},
+                                  SweepSolver solver = SweepSolver::continuation,
+                                  SweepStats* stats = nullptr);
 
 // FROM, FROM+STEP, ... up to TO (included when it falls on the grid, within 1e-9 STEP).
 std::vector<double> speed_grid(double from, double to, double step);

@@ -12,6 +12,8 @@ void zgemm_(const char* ta, const char* tb, const int* m, const int* n, const in
             const std::complex<double>* alpha, const std::complex<double>* a, const int* lda,
             const std::complex<double>* b, const int* ldb, const std::complex<double>* beta,
             std::complex<double>* c, const int* ldc, std::size_t, std::size_t);
+// OpenBLAS only; weak, so that another BLAS links too.
+void openblas_set_num_threads(int) __attribute__((weak));
 }
 
 namespace dynalist::numeric {
@@ -35,6 +37,22 @@ MatrixXd product(const MatrixXd& a, const MatrixXd& b) {
   const double one = 1.0, zero = 0.0;
   dgemm_("N", "N", &m, &n, &k, &one, a.data(), &m, b.data(), &k, &zero, c.data(), &m, 1, 1);
   return c;
+}
+
+void use_single_threaded_blas() {
+  if (openblas_set_num_threads != nullptr) openblas_set_num_threads(1);
+}
+
+void multiply_into(const MatrixXd& a, const MatrixXd& b, MatrixXd& c, double alpha, double beta) {
+  check(a, b);
+  if (c.rows() != a.rows() || c.cols() != b.cols()) c.setZero(a.rows(), b.cols());
+  if (c.size() == 0 || a.cols() == 0) {
+    c *= beta;
+    return;
+  }
+  const int m = static_cast<int>(a.rows()), n = static_cast<int>(b.cols()),
+            k = static_cast<int>(a.cols());
+  dgemm_("N", "N", &m, &n, &k, &alpha, a.data(), &m, b.data(), &k, &beta, c.data(), &m, 1, 1);
 }
 
 MatrixXcd product(const MatrixXcd& a, const MatrixXcd& b) {

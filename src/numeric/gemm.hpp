@@ -10,4 +10,13 @@ namespace dynalist::numeric {
 MatrixXd product(const MatrixXd& a, const MatrixXd& b);
 MatrixXcd product(const MatrixXcd& a, const MatrixXcd& b);
 
+// Asks the BLAS (OpenBLAS, when it is the one linked) for one thread per caller: many small
+// products from several threads of our own (the sweep) only lose time to its thread pool.
+void use_single_threaded_blas();
+
+// c = alpha * a * b + beta * c into c's own storage (c resized only when its shape differs):
+// for loops that multiply matrices of one size many times (the sweep's continuation).
+void multiply_into(const MatrixXd& a, const MatrixXd& b, MatrixXd& c, double alpha = 1.0,
+                   double beta = 0.0);
+
 }  // namespace dynalist::numeric

@@ -16,7 +16,57 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "numeric/gemm.hpp"
+
 namespace dynalist::numeric {
+
+namespace {
+
+// m(:, s:s+1) <- m(:, s:s+1) * t and m(s:s+1, :) <- t * m(s:s+1, :), in place.
+void transform_columns(MatrixXd& m, Eigen::Index s, const Eigen::Matrix2d& t) {
+  double* c0 = m.col(s).data();
+  double* c1 = m.col(s + 1).data();
+  for (Eigen::Index r = 0; r < m.rows(); ++r) {
+    const double a = c0[r], b = c1[r];
+    c0[r] = a * t(0, 0) + b * t(1, 0);
+    c1[r] = a * t(0, 1) + b * t(1, 1);
+  }
+}
+void transform_rows(MatrixXd& m, Eigen::Index s, const Eigen::Matrix2d& t) {
+  for (Eigen::Index c = 0; c < m.cols(); ++c) {
+    const double a = m(s, c), b = m(s + 1, c);
+    m(s, c) = t(0, 0) * a + t(0, 1) * b;
+    m(s + 1, c) = t(1, 0) * a + t(1, 1) * b;
+  }
+}
+
+// The same for any set of columns (rows) and a square t of their number.
+void transform_columns(MatrixXd& m, const std::vector<Eigen::Index>& cols, const MatrixXd& t) {
+  const auto k = static_cast<Eigen::Index>(cols.size());
+  Eigen::VectorXd g(k);
+  for (Eigen::Index r = 0; r < m.rows(); ++r) {
+    for (Eigen::Index l = 0; l < k; ++l) g(l) = m(r, cols[static_cast<std::size_t>(l)]);
+    for (Eigen::Index l = 0; l < k; ++l) m(r, cols[static_cast<std::size_t>(l)]) = g.dot(t.col(l));
+  }
+}
+void transform_rows(MatrixXd& m, const std::vector<Eigen::Index>& rows, const MatrixXd& t) {
+  const auto k = static_cast<Eigen::Index>(rows.size());
+  Eigen::VectorXd g(k);
+  for (Eigen::Index c = 0; c < m.cols(); ++c) {
+    for (Eigen::Index l = 0; l < k; ++l) g(l) = m(rows[static_cast<std::size_t>(l)], c);
+    for (Eigen::Index l = 0; l < k; ++l) m(rows[static_cast<std::size_t>(l)], c) = t.row(l).dot(g);
+  }
+}
+
+// a / b without the inf/NaN recovery of the library's complex division (__divdc3): the
+// callers check the result for finiteness themselves.
+inline cdouble quotient(cdouble a, cdouble b) {
+  const double d = 1.0 / (b.real() * b.real() + b.imag() * b.imag());
+  return cdouble((a.real() * b.real() + a.imag() * b.imag()) * d,
+                 (a.imag() * b.real() - a.real() * b.imag()) * d);
+}
+
+}  // namespace
 
 const char* to_string(ContinuationStatus s) {
   switch (s) {
@@ -51,6 +101,7 @@ bool PencilContinuation::start(const RealGeneralizedEigenSolver& qz, const Matri
   w_ = lu.inverse();
   if (!w_.allFinite()) return false;
   q_.setZero(n, n);
+  have_previous_ = false;
   normalise_columns();
   iterations_ = 0;
   residual_ = 0.0;
@@ -85,18 +136,23 @@ void PencilContinuation::change_coordinates(Eigen::Index first, const MatrixXd& 
   }
   // x_new = S x_old; the pencil is then about S^-T A S^-1, so P = A X becomes S^-T P and
   // W = P^-1 becomes W S^T.
-  tmp_.noalias() = s * x_.middleRows(first, m);
-  x_.middleRows(first, m) = tmp_;
-  tmp_.noalias() = w_.middleCols(first, m) * s.transpose();
-  w_.middleCols(first, m) = tmp_;
+  auto apply = [&](MatrixXd& x, MatrixXd& w) {
+    tmp_.noalias() = s * x.middleRows(first, m);
+    x.middleRows(first, m) = tmp_;
+    tmp_.noalias() = w.middleCols(first, m) * s.transpose();
+    w.middleCols(first, m) = tmp_;
+  };
+  apply(x_, w_);
+  if (have_previous_) apply(x_previous_, w_previous_);
 }
 
 // Brings every diagonal block of E back to canonical form by a change of the block's
 // columns (T: X <- X T, W <- T^-1 W, E <- T^-1 E T) and reads the eigenvalues off.
-bool PencilContinuation::canonical_blocks() {
+bool PencilContinuation::canonical_blocks(bool clustered_only) {
   const Eigen::Index n = x_.cols();
   values_.resize(n);
   for (const Eigen::Index s : block_) {
+    if (clustered_only && cluster_[static_cast<std::size_t>(s)] < 0) continue;
     if (member_[static_cast<std::size_t>(s)] == 0) {
       values_(s) = cdouble(e_(s, s), 0.0);
       continue;
@@ -120,17 +176,210 @@ bool PencilContinuation::canonical_blocks() {
     const double det = t.determinant();
     if (!(std::abs(det) > 1e-8)) return false;
     const Eigen::Matrix2d ti = t.inverse();
-    x_.middleCols(s, 2) = (x_.middleCols(s, 2) * t).eval();
-    p_.middleCols(s, 2) = (p_.middleCols(s, 2) * t).eval();
-    q_.middleCols(s, 2) = (q_.middleCols(s, 2) * t).eval();
-    e_.middleCols(s, 2) = (e_.middleCols(s, 2) * t).eval();
-    w_.middleRows(s, 2) = (ti * w_.middleRows(s, 2)).eval();
-    e_.middleRows(s, 2) = (ti * e_.middleRows(s, 2)).eval();
+    for (MatrixXd* m : {&x_, &e_}) transform_columns(*m, s, t);
+    for (MatrixXd* m : {&w_, &e_}) transform_rows(*m, s, ti);
     e_(s, s) = e_(s + 1, s + 1) = lambda.real();
     e_(s, s + 1) = lambda.imag();
     e_(s + 1, s) = -lambda.imag();
     values_(s) = lambda;
     values_(s + 1) = std::conj(lambda);
+  }
+  return true;
+}
+
+// Pairs whose roots are within cluster_gap of each other (relative) form a cluster: two
+// identical trucks give such pairs, their roots a hair apart. Newton cannot separate them
+// (it would divide rounding by the gap); diagonalise_clusters() does, exactly.
+void PencilContinuation::find_clusters() {
+  const std::size_t n = member_.size();
+  cluster_.assign(n, -1);
+  clusters_.clear();
+  for (const Eigen::Index si : block_) {
+    for (const Eigen::Index sj : block_) {
+      // Pairs cluster with pairs, real roots with real roots.
+      if (sj <= si ||
+          member_[static_cast<std::size_t>(sj)] != member_[static_cast<std::size_t>(si)]) {
+        continue;
+      }
+      const cdouble li = values_(si), lj = values_(sj);
+      if (std::norm(li - lj) > cluster_gap * cluster_gap * std::max(std::norm(li), std::norm(lj))) {
+        continue;
+      }
+      int& ci = cluster_[static_cast<std::size_t>(si)];
+      int& cj = cluster_[static_cast<std::size_t>(sj)];
+      if (ci < 0 && cj < 0) {
+        ci = cj = static_cast<int>(clusters_.size());
+        clusters_.push_back({si, sj});
+      } else if (ci < 0) {
+        ci = cj;
+        clusters_[static_cast<std::size_t>(cj)].push_back(si);
+      } else if (cj < 0) {
+        cj = ci;
+        clusters_[static_cast<std::size_t>(ci)].push_back(sj);
+      } else if (ci != cj) {  // merge cluster cj into ci
+        const int from = cj;
+        for (const Eigen::Index s : clusters_[static_cast<std::size_t>(from)]) {
+          cluster_[static_cast<std::size_t>(s)] = ci;
+          clusters_[static_cast<std::size_t>(ci)].push_back(s);
+        }
+        clusters_[static_cast<std::size_t>(from)].clear();
+      }
+    }
+  }
+}
+
+// Within each cluster of k pairs the commuting parts of E's 2 x 2 blocks form a complex
+// k x k matrix H (S x_j = sum_i x_i H_ij + terms in the conjugates); its eigenvectors C give
+// the cluster's new columns x'_m = sum_i x_i C_im, i.e. the real transform whose 2 x 2 block
+// (i, m) is [[Re C_im, Im C_im], [-Im C_im, Re C_im]].
+bool PencilContinuation::diagonalise_clusters() {
+  for (const auto& members : clusters_) {
+    const auto k = static_cast<Eigen::Index>(members.size());
+    if (k < 2) continue;
+    if (member_[static_cast<std::size_t>(members[0])] == 0) {
+      if (!diagonalise_real_cluster(members)) return false;
+      continue;
+    }
+    MatrixXcd h(k, k);
+    for (Eigen::Index i = 0; i < k; ++i) {
+      for (Eigen::Index j = 0; j < k; ++j) {
+        const Eigen::Index si = members[static_cast<std::size_t>(i)];
+        const Eigen::Index sj = members[static_cast<std::size_t>(j)];
+        h(i, j) = 0.5 * cdouble(e_(si, sj) + e_(si + 1, sj + 1), e_(si, sj + 1) - e_(si + 1, sj));
+      }
+    }
+    if (k == 2) {
+      if (!diagonalise_pair_of_pairs(members[0], members[1], h)) return false;
+      continue;
+    }
+    Eigen::ComplexEigenSolver<MatrixXcd> es(h);
+    if (es.info() != Eigen::Success) return false;
+    const MatrixXcd c = es.eigenvectors();
+    Eigen::FullPivLU<MatrixXcd> lu(c);
+    if (!lu.isInvertible() || !(lu.rcond() > 1e-12)) return false;
+    const MatrixXcd ci = lu.inverse();
+    auto real_form = [k](const MatrixXcd& z) {
+      MatrixXd t(2 * k, 2 * k);
+      for (Eigen::Index i = 0; i < k; ++i) {
+        for (Eigen::Index m = 0; m < k; ++m) {
+          t(2 * i, 2 * m) = t(2 * i + 1, 2 * m + 1) = z(i, m).real();
+          t(2 * i, 2 * m + 1) = z(i, m).imag();
+          t(2 * i + 1, 2 * m) = -z(i, m).imag();
+        }
+      }
+      return t;
+    };
+    const MatrixXd t = real_form(c), ti = real_form(ci);
+    std::vector<Eigen::Index> cols;
+    for (const Eigen::Index s : members) cols.insert(cols.end(), {s, s + 1});
+    for (MatrixXd* m : {&x_, &e_}) transform_columns(*m, cols, t);
+    for (MatrixXd* m : {&w_, &e_}) transform_rows(*m, cols, ti);
+  }
+  return true;
+}
+
+// The common cluster, two pairs (the same mode of two identical trucks): H is 2 x 2 and has
+// closed forms for its eigenvectors and their inverse; the 4 x 4 real transform is applied in
+// place.
+bool PencilContinuation::diagonalise_pair_of_pairs(Eigen::Index s0, Eigen::Index s1,
+                                                   const MatrixXcd& h) {
+  const cdouble half = 0.5 * (h(0, 0) - h(1, 1));
+  cdouble root = std::sqrt(half * half + h(0, 1) * h(1, 0));
+  if (std::real(std::conj(root) * half) < 0.0) root = -root;  // mu0 is the root nearer h00
+  const cdouble mean = 0.5 * (h(0, 0) + h(1, 1));
+  // (H - mu I) c = 0: c = (mu - h11, h10) or (h01, mu - h00), whichever is larger, scaled to
+  // 1 in its own component so that C is near I when H is near diagonal.
+  auto vector_for = [&](cdouble mu, int own) {
+    Eigen::Vector2cd a(mu - h(1, 1), h(1, 0)), b(h(0, 1), mu - h(0, 0));
+    Eigen::Vector2cd v = a.squaredNorm() >= b.squaredNorm() ? a : b;
+    const cdouble pivot = v(own);
+    if (std::norm(pivot) > 0.0) v = Eigen::Vector2cd(quotient(v(0), pivot), quotient(v(1), pivot));
+    return v;
+  };
+  Eigen::Matrix2cd c;
+  c.col(0) = vector_for(mean + root, 0);
+  c.col(1) = vector_for(mean - root, 1);
+  const cdouble det = c(0, 0) * c(1, 1) - c(0, 1) * c(1, 0);
+  const double size = std::sqrt(c.squaredNorm());
+  if (!(std::norm(det) > 1e-24 * size * size * size * size)) return false;
+  Eigen::Matrix2cd ci;
+  ci << c(1, 1), -c(0, 1), -c(1, 0), c(0, 0);
+  for (int i = 0; i < 2; ++i)
+    for (int j = 0; j < 2; ++j) ci(i, j) = quotient(ci(i, j), det);
+  auto real_form = [](const Eigen::Matrix2cd& z) {
+    Eigen::Matrix4d t;
+    for (int i = 0; i < 2; ++i) {
+      for (int m = 0; m < 2; ++m) {
+        t(2 * i, 2 * m) = t(2 * i + 1, 2 * m + 1) = z(i, m).real();
+        t(2 * i, 2 * m + 1) = z(i, m).imag();
+        t(2 * i + 1, 2 * m) = -z(i, m).imag();
+      }
+    }
+    return t;
+  };
+  const Eigen::Matrix4d t = real_form(c), ti = real_form(ci);
+  const Eigen::Index cols[4] = {s0, s0 + 1, s1, s1 + 1};
+  for (MatrixXd* m : {&x_, &e_}) {
+    for (Eigen::Index r = 0; r < m->rows(); ++r) {
+      const Eigen::Vector4d g((*m)(r, cols[0]), (*m)(r, cols[1]), (*m)(r, cols[2]),
+                              (*m)(r, cols[3]));
+      const Eigen::Vector4d out = t.transpose() * g;
+      for (int l = 0; l < 4; ++l) (*m)(r, cols[l]) = out(l);
+    }
+  }
+  for (MatrixXd* m : {&w_, &e_}) {
+    for (Eigen::Index cc = 0; cc < m->cols(); ++cc) {
+      const Eigen::Vector4d g((*m)(cols[0], cc), (*m)(cols[1], cc), (*m)(cols[2], cc),
+                              (*m)(cols[3], cc));
+      const Eigen::Vector4d out = ti * g;
+      for (int l = 0; l < 4; ++l) (*m)(cols[l], cc) = out(l);
+    }
+  }
+  return true;
+}
+
+// A cluster of real roots: E's entries among them form a real k x k matrix, diagonalised
+// directly; false if its roots are not real (two real roots about to become a pair).
+bool PencilContinuation::diagonalise_real_cluster(const std::vector<Eigen::Index>& members) {
+  const auto k = static_cast<Eigen::Index>(members.size());
+  MatrixXd h(k, k);
+  for (Eigen::Index i = 0; i < k; ++i) {
+    for (Eigen::Index j = 0; j < k; ++j) {
+      h(i, j) = e_(members[static_cast<std::size_t>(i)], members[static_cast<std::size_t>(j)]);
+    }
+  }
+  // Already diagonal to rounding (a double root of two identical trucks: any basis of its
+  // plane is an eigenbasis, and rounding alone may make the block's roots complex).
+  const double mean = h.trace() / static_cast<double>(k);
+  if ((h - mean * MatrixXd::Identity(k, k)).cwiseAbs().maxCoeff() <= 1e-10 * std::abs(mean) &&
+      (h - MatrixXd(h.diagonal().asDiagonal())).cwiseAbs().maxCoeff() <= 1e-13 * std::abs(mean)) {
+    return true;
+  }
+  Eigen::EigenSolver<MatrixXd> es(h);
+  if (es.info() != Eigen::Success) return false;
+  if (es.eigenvalues().imag().cwiseAbs().maxCoeff() != 0.0) return false;
+  MatrixXd c = es.eigenvectors().real();
+  // Each eigenvector to the member it resembles most, scaled to 1 there (C near I).
+  MatrixXd t(k, k);
+  std::vector<bool> used(static_cast<std::size_t>(k), false);
+  for (Eigen::Index i = 0; i < k; ++i) {
+    Eigen::Index best = -1;
+    for (Eigen::Index m = 0; m < k; ++m) {
+      if (used[static_cast<std::size_t>(m)]) continue;
+      if (best < 0 || std::abs(c(i, m)) > std::abs(c(i, best))) best = m;
+    }
+    used[static_cast<std::size_t>(best)] = true;
+    if (!(std::abs(c(i, best)) > 0.0)) return false;
+    t.col(i) = c.col(best) / c(i, best);
+  }
+  Eigen::FullPivLU<MatrixXd> lu(t);
+  if (!lu.isInvertible() || !(lu.rcond() > 1e-12)) return false;
+  const MatrixXd ti = lu.inverse();
+  for (MatrixXd* m : {&x_, &e_}) transform_columns(*m, members, t);
+  for (MatrixXd* m : {&w_, &e_}) transform_rows(*m, members, ti);
+  for (Eigen::Index l = 0; l < k; ++l) {
+    const Eigen::Index s = members[static_cast<std::size_t>(l)];
+    values_(s) = cdouble(e_(s, s), 0.0);
   }
   return true;
 }
@@ -147,8 +396,11 @@ double PencilContinuation::newton_correction() {
       if (si == sj) continue;
       const bool pj = member_[static_cast<std::size_t>(sj)] != 0;
       const cdouble lj = values_(sj);
+      const bool same_cluster =
+          cluster_[static_cast<std::size_t>(si)] >= 0 &&
+          cluster_[static_cast<std::size_t>(si)] == cluster_[static_cast<std::size_t>(sj)];
       if (!pi && !pj) {
-        f_(si, sj) = -e_(si, sj) / (li.real() - lj.real());
+        if (!same_cluster) f_(si, sj) = -e_(si, sj) / (li.real() - lj.real());
       } else if (pi && !pj) {
         const double a = li.real() - lj.real(), b = li.imag(), inv = 1.0 / (a * a + b * b);
         const double n0 = e_(si, sj), n1 = e_(si + 1, sj);
@@ -162,8 +414,13 @@ double PencilContinuation::newton_correction() {
       } else {
         const double n00 = e_(si, sj), n01 = e_(si, sj + 1), n10 = e_(si + 1, sj),
                      n11 = e_(si + 1, sj + 1);
-        const cdouble plus = -0.5 * cdouble(n00 + n11, n01 - n10) / (li - lj);
-        const cdouble minus = -0.5 * cdouble(n00 - n11, n01 + n10) / (std::conj(li) - lj);
+        // Within a cluster the commuting part is left alone: diagonalise_clusters() has
+        // made it zero up to rounding, and the gap would only amplify that rounding.
+        const cdouble plus =
+            same_cluster ? cdouble(0.0)
+                         : quotient(cdouble(-0.5 * (n00 + n11), -0.5 * (n01 - n10)), li - lj);
+        const cdouble minus =
+            quotient(cdouble(-0.5 * (n00 - n11), -0.5 * (n01 + n10)), std::conj(li) - lj);
         f_(si, sj) = plus.real() + minus.real();
         f_(si, sj + 1) = plus.imag() + minus.imag();
         f_(si + 1, sj) = -plus.imag() + minus.imag();
@@ -187,15 +444,12 @@ void PencilContinuation::normalise_columns() {
     const double norm = x_.middleCols(s, m).norm();
     if (!(norm > 0.0)) continue;
     x_.middleCols(s, m) /= norm;
-    p_.middleCols(s, m) /= norm;
-    q_.middleCols(s, m) /= norm;
     w_.middleRows(s, m) *= norm;
   }
 }
 
 // With P = A X and Q = B X current: R = P D + Q per block.
-void PencilContinuation::measure_residual(const MatrixXd& a, const MatrixXd& b) {
-  const double na = a.norm(), nb = b.norm();
+void PencilContinuation::measure_residual(double na, double nb) {
   residual_ = 0.0;
   for (const Eigen::Index s : block_) {
     const cdouble l = values_(s);
@@ -214,7 +468,8 @@ void PencilContinuation::measure_residual(const MatrixXd& a, const MatrixXd& b) 
   }
 }
 
-ContinuationStatus PencilContinuation::compute(const MatrixXd& a, const MatrixXd& b) {
+ContinuationStatus PencilContinuation::compute(const MatrixXd& a, const MatrixXd& b,
+                                               double extrapolate) {
   if (status_ == ContinuationStatus::not_started) {
     throw std::logic_error("PencilContinuation::compute before start()");
   }
@@ -222,37 +477,72 @@ ContinuationStatus PencilContinuation::compute(const MatrixXd& a, const MatrixXd
   if (a.rows() != n || a.cols() != n || b.rows() != n || b.cols() != n) {
     throw std::invalid_argument("PencilContinuation::compute: pencil of another order");
   }
+  // The solution held is the last converged one; with a previous one too, a secant step.
+  const bool resumed = status_ == ContinuationStatus::converged;
+  if (resumed) {
+    x_last_ = x_;
+    w_last_ = w_;
+    if (extrapolate != 0.0 && have_previous_) {
+      x_ += extrapolate * (x_ - x_previous_);
+      w_ += extrapolate * (w_ - w_previous_);
+    }
+  }
   status_ = ContinuationStatus::not_converged;
-  double previous = INFINITY;
+  const double na = a.norm(), nb = b.norm();
+  double previous = INFINITY, last_step = INFINITY;
   bool done = false;
-  for (iterations_ = 1; iterations_ <= max_iterations_; ++iterations_) {
-    p_.noalias() = a * x_;
-    q_.noalias() = b * x_;
-    tmp_.noalias() = -p_ * w_;
+  for (iterations_ = 1; iterations_ <= max_iterations_ && !done; ++iterations_) {
+    multiply_into(a, x_, p_);
+    multiply_into(b, x_, q_);
+    // After a small step the remaining error is about its square: check the residual
+    // before paying for another full step.
+    if (last_step < 1e-6) {
+      measure_residual(na, nb);
+      if (residual_ <= residual_tolerance_) break;
+    }
+    multiply_into(p_, w_, tmp_, -1.0);
     tmp_.diagonal().array() += 1.0;
     const double off_inverse = tmp_.cwiseAbs().maxCoeff();
-    if (!(off_inverse < 0.5)) return status_;
-    e_.noalias() = w_ * tmp_;
-    w_ += e_;
-    e_.noalias() = -w_ * q_;
+    if (!std::isfinite(off_inverse)) return status_;
+    if (off_inverse < 0.25) {  // Newton-Schulz converges: W += W (I - P W)
+      e_ = w_;
+      multiply_into(e_, tmp_, w_, 1.0, 1.0);
+    } else {  // too far for it (A's own scale can differ much from the pencil's): factor
+      lu_.compute(p_);
+      w_ = lu_.inverse();
+      if (!w_.allFinite()) return status_;
+    }
+    multiply_into(w_, q_, e_, -1.0);
     if (!canonical_blocks()) return status_;
+    find_clusters();
+    if (!diagonalise_clusters() || !canonical_blocks(true)) return status_;
     const double step = newton_correction();
     if (!(step < 0.5)) return status_;
-    // Converged: the correction is at rounding level, or it stopped shrinking there.
-    if ((step < 1e-13 && off_inverse < 1e-13) || (step < 1e-10 && step > 0.1 * previous)) {
+    // At rounding level, or no longer shrinking there: P and Q are those of X.
+    if ((step < 1e-11 && off_inverse < 1e-11) || (step < 1e-9 && step > 0.1 * previous)) {
+      multiply_into(a, x_, p_);  // the blocks' changes of basis moved X since P and Q
+      multiply_into(b, x_, q_);
+      measure_residual(na, nb);
       done = true;
       break;
     }
-    previous = step;
-    tmp_.noalias() = x_ * f_;
+    previous = last_step = step;
+    multiply_into(x_, f_, tmp_);  // X <- X (I + F), W <- (I - F) W
     x_ += tmp_;
-    tmp_.noalias() = f_ * w_;
+    multiply_into(f_, w_, tmp_);
     w_ -= tmp_;
   }
-  if (!done) return status_;
+  if (iterations_ > max_iterations_ || !(residual_ <= residual_tolerance_)) {
+    if (resumed) {  // keep the last good solution for a restart decision by the caller
+      x_ = x_last_;
+      w_ = w_last_;
+    }
+    return status_;
+  }
   normalise_columns();
-  measure_residual(a, b);
-  if (!(residual_ <= residual_tolerance_)) return status_;
+  x_previous_ = x_last_;
+  w_previous_ = w_last_;
+  have_previous_ = resumed;
   status_ = ContinuationStatus::converged;
   return status_;
 }

@@ -40,7 +40,10 @@ class PencilContinuation {
   bool start(const RealGeneralizedEigenSolver& qz, const MatrixXd& a);
 
   // Refines the held decomposition for the pencil (a, b), of the order start() was given.
-  ContinuationStatus compute(const MatrixXd& a, const MatrixXd& b);
+  // extrapolate != 0: first a secant step from the last two converged solutions, X +=
+  // extrapolate (X - X_previous) (the ratio of this parameter step to the last one; 1 on a
+  // uniform grid). On failure the last converged solution is kept.
+  ContinuationStatus compute(const MatrixXd& a, const MatrixXd& b, double extrapolate = 0.0);
 
   ContinuationStatus status() const { return status_; }
   int size() const { return static_cast<int>(x_.cols()); }
@@ -61,18 +64,31 @@ class PencilContinuation {
   // Largest ||(lambda A + B) x|| / ((|lambda| ||A|| + ||B||) ||x||) of the last compute().
   double residual() const { return residual_; }
 
+  // Pairs closer than this (relative) are separated as a cluster, not by Newton steps.
+  static constexpr double cluster_gap = 0.05;
+
   void set_max_iterations(int n) { max_iterations_ = n; }
   void set_residual_tolerance(double t) { residual_tolerance_ = t; }
 
  private:
-  bool canonical_blocks();  // false if a pair's block has real eigenvalues
+  // false if a pair's block has real eigenvalues; clustered_only: the clusters' blocks only
+  bool canonical_blocks(bool clustered_only = false);
+  void find_clusters();
+  bool diagonalise_clusters();
+  bool diagonalise_pair_of_pairs(Eigen::Index s0, Eigen::Index s1, const MatrixXcd& h);
+  bool diagonalise_real_cluster(const std::vector<Eigen::Index>& members);
   double newton_correction();
   void normalise_columns();
-  void measure_residual(const MatrixXd& a, const MatrixXd& b);
+  void measure_residual(double norm_a, double norm_b);
 
   MatrixXd x_, w_, p_, q_, e_, f_, tmp_;
+  MatrixXd x_last_, w_last_, x_previous_, w_previous_;  // for the secant step
+  bool have_previous_ = false;
+  Eigen::PartialPivLU<MatrixXd> lu_;
   std::vector<int> member_;
   std::vector<Eigen::Index> block_;  // first column of each block (1 or 2 columns)
+  std::vector<int> cluster_;         // per column: the cluster of its pair, -1 if none
+  std::vector<std::vector<Eigen::Index>> clusters_;
   VectorXcd values_;
   int iterations_ = 0;
   int max_iterations_ = 8;

@@ -1,0 +1,203 @@
+#include "hunt/continued_solver.hpp"
+
+#include <cmath>
+#include <optional>
+
+#include "numeric/assembly.hpp"
+#include "numeric/component_modes.hpp"
+#include "numeric/coupling.hpp"
+#include "numeric/equilibrate.hpp"
+#include "numeric/pencil_continuation.hpp"
+#include "numeric/root_order.hpp"
+#include "numeric/segments.hpp"
+#include "numeric/state_form.hpp"
+
+namespace dynalist::hunt {
+
+using numeric::ContinuationStatus;
+using numeric::MatrixXd;
+using numeric::VectorXcd;
+using numeric::VectorXd;
+
+struct ContinuedSolver::State {
+  explicit State(const VehicleModel& m) : model(m) {}
+
+  const VehicleModel& model;
+  std::vector<numeric::ComponentData> file;    // the truck at the last speed, the body
+  std::vector<numeric::ComponentData> edited;  // never resized: the coupling points into it
+  std::optional<numeric::Coupling> coupling;
+  numeric::PencilContinuation truck, system;
+  bool truck_started = false, system_started = false;
+  VectorXd scale;             // the system pencil's equilibration at the last QZ start
+  std::vector<MatrixXd> psi;  // each instance's real mode basis at the last speed
+  MatrixXd truck_a, truck_b;
+  double last_speed = NAN, previous_speed = NAN;
+  double secant = 0.0;  // (V - V_last) / (V_last - V_previous): the predictor's step ratio
+  int qz_starts = 0, newton_iterations = 0;
+
+  // QZ on (a, b), then one polishing Newton pass; false if the continuation cannot take it.
+  bool start(numeric::PencilContinuation& c, const MatrixXd& a, const MatrixXd& b) {
+    ++qz_starts;
+    numeric::RealGeneralizedEigenSolver qz;
+    if (numeric::solve_pencil(qz, a, b, true) != numeric::EigenStatus::ok) return false;
+    if (!c.start(qz, a)) return false;
+    const bool ok = c.compute(a, b) == ContinuationStatus::converged;
+    newton_iterations += c.iterations();
+    return ok;
+  }
+  bool continue_from_last(numeric::PencilContinuation& c, const MatrixXd& a, const MatrixXd& b) {
+    const bool ok = c.compute(a, b, secant) == ContinuationStatus::converged;
+    newton_iterations += c.iterations();
+    return ok;
+  }
+
+  std::optional<std::vector<ModeSample>> solve(double speed);
+  void truck_modes(double speed);
+};
+
+// Segment 1 for the truck at this speed, its pencil continued; the modes stored as segment 1
+// stores them (normalised, in mode order), so that segment 2 keeps the same ones.
+void ContinuedSolver::State::truck_modes(double speed) {
+  const deck::Component t = build_truck(model.vehicle(), speed);
+  numeric::free_state_pencil(t, truck_a, truck_b);
+  if (!(truck_started && continue_from_last(truck, truck_a, truck_b))) {
+    truck_started = start(truck, truck_a, truck_b);
+  }
+  numeric::ComponentData& d = file[0];
+  d.name = t.comnam;
+  d.nj = t.nj;
+  d.ncon = t.ncon;
+  d.nrigs = t.nrigs;
+  d.nfree = t.nfree;
+  d.mass = t.amass;
+  d.damping = t.damp;
+  d.stiffness = t.stiff;
+  d.phi = t.phi;
+  if (truck_started) {
+    numeric::store_modes(d, truck.eigenvalues(), truck.eigenvectors(), truck.pair_members(),
+                         std::vector<bool>(static_cast<std::size_t>(truck.size()), false));
+  } else {  // the continuation cannot hold this truck: segment 1 as it is
+    diag::Sink sink;
+    d = numeric::compute_component_modes(t, deck::Origins{}, sink);
+  }
+}
+
+std::optional<std::vector<ModeSample>> ContinuedSolver::State::solve(double speed) {
+  const double step = last_speed - previous_speed;
+  secant = std::isfinite(step) && step != 0.0 ? (speed - last_speed) / step : 0.0;
+  if (!(std::abs(secant) <= 4.0)) secant = 0.0;  // far off the grid: no prediction
+  previous_speed = last_speed;
+  last_speed = speed;
+  truck_modes(speed);
+  diag::Sink sink;
+  const deck::Origins none;
+  auto kept = numeric::edit_modes(file, model.edit_step(), none, sink);
+  for (std::size_t i = 0; i < kept.size(); ++i) edited[i] = std::move(kept[i]);
+  if (!coupling) coupling = numeric::couple(edited, model.synthesis_step(), none, sink);
+
+  std::vector<MatrixXd> basis;
+  for (const auto& inst : coupling->instances) {
+    auto b = numeric::real_mode_basis(*inst.data);
+    if (!b) return std::nullopt;  // a split pair: only the complex form can take it
+    basis.push_back(std::move(*b));
+  }
+  numeric::Assembled<double> sys = numeric::assemble(*coupling, basis);
+
+  bool ok = false;
+  if (system_started && system.size() == sys.a.rows()) {
+    // The previous solution in this speed's coordinates: eta_new = Psi_new^+ Psi_old eta_old,
+    // scaled as the pencil is.
+    bool same_shape = psi.size() == basis.size();
+    for (std::size_t k = 0; same_shape && k < basis.size(); ++k) {
+      same_shape = psi[k].rows() == basis[k].rows() && psi[k].cols() == basis[k].cols();
+    }
+    if (same_shape) {
+      for (std::size_t k = 0; k < basis.size(); ++k) {
+        const Eigen::Index m = basis[k].cols();
+        if (m == 0) continue;
+        const Eigen::Index at = sys.eta_offset[k];
+        // Square when every mode is kept (an LU does); a least-squares fit otherwise.
+        const MatrixXd carry = basis[k].rows() == m
+                                   ? MatrixXd(basis[k].partialPivLu().solve(psi[k]))
+                                   : MatrixXd(basis[k].colPivHouseholderQr().solve(psi[k]));
+        const VectorXd d = scale.segment(at, m);
+        system.change_coordinates(at, d.cwiseInverse().asDiagonal() * carry * d.asDiagonal());
+      }
+      sys.a = scale.asDiagonal() * sys.a * scale.asDiagonal();
+      sys.b = scale.asDiagonal() * sys.b * scale.asDiagonal();
+      ok = continue_from_last(system, sys.a, sys.b);
+      if (!ok) {  // back to the unscaled pencil for a fresh start
+        const VectorXd inv = scale.cwiseInverse();
+        sys.a = inv.asDiagonal() * sys.a * inv.asDiagonal();
+        sys.b = inv.asDiagonal() * sys.b * inv.asDiagonal();
+      }
+    }
+  }
+  if (!ok) {
+    scale = numeric::equilibrate(sys.a, sys.b);
+    ok = system_started = start(system, sys.a, sys.b);
+  }
+  psi = std::move(basis);
+  if (!ok) return std::nullopt;
+
+  // The eigenvectors back in unscaled system coordinates, then on the spatial coordinates as
+  // segment 3 rebuilds them (numeric/assembly.hpp).
+  const MatrixXd v = scale.asDiagonal() * system.packed_eigenvectors();
+  MatrixXd upper, lower;
+  numeric::spatial_halves(*coupling, sys, v, upper, lower);
+  const VectorXcd& values = system.eigenvalues();
+  const double largest = values.cwiseAbs().maxCoeff();
+  std::vector<ModeSample> modes;
+  std::vector<cdouble> lambdas;
+  for (int j = 0; j < system.size(); ++j) {
+    const int member = system.pair_member(j);
+    if (member < 0) continue;
+    ModeSample m;
+    m.lambda = member == 0 ? cdouble(values(j).real(), 0.0) : values(j);
+    const bool zero = std::abs(m.lambda) <= 1e-10 * largest;
+    m.shape = numeric::normalised(
+        numeric::rebuild(numeric::packed_column(upper, j, member),
+                         numeric::packed_column(lower, j, member), m.lambda, zero, true),
+        m.dominant);
+    lambdas.push_back(m.lambda);
+    modes.push_back(std::move(m));
+  }
+  // The order VehicleModel::solve gives: segment 3's print order.
+  std::vector<ModeSample> ordered;
+  ordered.reserve(modes.size());
+  for (const int i : numeric::print_order(lambdas)) {
+    ordered.push_back(std::move(modes[static_cast<std::size_t>(i)]));
+  }
+  return ordered;
+}
+
+ContinuedSolver::ContinuedSolver(const VehicleModel& model)
+    : state_(std::make_unique<State>(model)) {
+  state_->file.resize(2);
+  state_->file[1] = model.body_modes();
+  state_->edited.resize(2);
+}
+
+ContinuedSolver::~ContinuedSolver() = default;
+
+std::vector<ModeSample> ContinuedSolver::solve(double speed) {
+  if (auto modes = state_->solve(speed)) return std::move(*modes);
+  // Neither continuation nor its QZ start can hold this speed: solve it as the 1974 program
+  // did, and start afresh at the next one.
+  restart();
+  return state_->model.solve(speed);
+}
+
+void ContinuedSolver::restart() {
+  state_->truck_started = state_->system_started = false;
+  state_->last_speed = state_->previous_speed = NAN;
+}
+
+int ContinuedSolver::qz_starts() const {
+  return state_->qz_starts;
+}
+int ContinuedSolver::newton_iterations() const {
+  return state_->newton_iterations;
+}
+
+}  // namespace dynalist::hunt
