@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <limits>
 #include <stdexcept>
+#include <utility>
 
 extern "C" {
 void dggev_(const char* jobvl, const char* jobvr, const int* n, double* a, const int* lda,
@@ -71,10 +72,27 @@ bool is_infinite(double abs_alpha, double abs_beta, double norm_a, double norm_b
 EigenStatus RealGeneralizedEigenSolver::compute(const MatrixXd& a, const MatrixXd& b,
                                                 bool vectors) {
   check_pencil(a.rows(), a.cols(), b.rows(), b.cols());
-  n_ = static_cast<int>(a.rows());
-  const double norm_a = a.norm(), norm_b = b.norm();
   a_ = a;
   b_ = b;
+  return solve(vectors);
+}
+
+EigenStatus RealGeneralizedEigenSolver::compute(MatrixXd&& a, MatrixXd&& b, bool vectors) {
+  check_pencil(a.rows(), a.cols(), b.rows(), b.cols());
+  a_ = MatrixXd();  // a move may swap: the caller's matrices must not come back holding ours
+  b_ = MatrixXd();
+  a_ = std::move(a);
+  b_ = std::move(b);
+  const EigenStatus st = solve(vectors);
+  a_ = MatrixXd();  // LAPACK's Schur forms: nobody's
+  b_ = MatrixXd();
+  return st;
+}
+
+EigenStatus RealGeneralizedEigenSolver::solve(bool vectors) {
+  n_ = static_cast<int>(a_.rows());
+  vectors_taken_ = false;
+  const double norm_a = a_.norm(), norm_b = b_.norm();
   alphar_.resize(n_);
   alphai_.resize(n_);
   beta_.resize(n_);
@@ -129,6 +147,12 @@ const MatrixXd& RealGeneralizedEigenSolver::packed_eigenvectors() const {
   return vr_;
 }
 
+MatrixXd RealGeneralizedEigenSolver::take_packed_eigenvectors() {
+  check_vectors();
+  vectors_taken_ = true;
+  return std::move(vr_);
+}
+
 int RealGeneralizedEigenSolver::pair_member(int j) const {
   check_computed();
   return alphai_(j) > 0.0 ? 1 : alphai_(j) < 0.0 ? -1 : 0;
@@ -156,10 +180,27 @@ MatrixXcd RealGeneralizedEigenSolver::eigenvectors() const {
 EigenStatus ComplexGeneralizedEigenSolver::compute(const MatrixXcd& a, const MatrixXcd& b,
                                                    bool vectors) {
   check_pencil(a.rows(), a.cols(), b.rows(), b.cols());
-  n_ = static_cast<int>(a.rows());
-  const double norm_a = a.norm(), norm_b = b.norm();
   a_ = a;
   b_ = b;
+  return solve(vectors);
+}
+
+EigenStatus ComplexGeneralizedEigenSolver::compute(MatrixXcd&& a, MatrixXcd&& b, bool vectors) {
+  check_pencil(a.rows(), a.cols(), b.rows(), b.cols());
+  a_ = MatrixXcd();  // a move may swap: the caller's matrices must not come back holding ours
+  b_ = MatrixXcd();
+  a_ = std::move(a);
+  b_ = std::move(b);
+  const EigenStatus st = solve(vectors);
+  a_ = MatrixXcd();
+  b_ = MatrixXcd();
+  return st;
+}
+
+EigenStatus ComplexGeneralizedEigenSolver::solve(bool vectors) {
+  n_ = static_cast<int>(a_.rows());
+  vectors_taken_ = false;
+  const double norm_a = a_.norm(), norm_b = b_.norm();
   alpha_.resize(n_);
   beta_.resize(n_);
   vr_.resize(vectors ? n_ : 1, vectors ? n_ : 1);
@@ -199,6 +240,12 @@ const MatrixXcd& ComplexGeneralizedEigenSolver::eigenvectors() const {
   return vr_;
 }
 
+MatrixXcd ComplexGeneralizedEigenSolver::take_eigenvectors() {
+  check_vectors();
+  vectors_taken_ = true;
+  return std::move(vr_);
+}
+
 // ---- what both solvers share --------------------------------------------------------
 
 void GeneralizedEigenResult::check_computed() const {
@@ -208,6 +255,7 @@ void GeneralizedEigenResult::check_computed() const {
 void GeneralizedEigenResult::check_vectors() const {
   check_computed();
   if (!have_vectors_) throw std::logic_error("eigensolver: eigenvectors were not requested");
+  if (vectors_taken_) throw std::logic_error("eigensolver: eigenvectors were taken out");
 }
 
 const VectorXcd& GeneralizedEigenResult::eigenvalues() const {

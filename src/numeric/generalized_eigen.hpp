@@ -5,8 +5,11 @@
 // pencil is (lambda A + B) z = 0; state_form.hpp turns one into the other.
 // Only right eigenvectors are computed (jobvl = 'N'). The workspace size is queried once
 // per matrix order and reused, so repeated solves of one size (speed sweeps) do not
-// allocate. Misuse (non-square, mismatched sizes, results before compute) throws
-// std::invalid_argument / std::logic_error; numerical failure is a status.
+// allocate. A large pencil can instead be handed over by move: QZ then works in the caller's
+// storage (no copy of the pencil), and the eigenvectors can be taken out the same way, so a
+// synthesis of n states holds the pencil once, not three times. Misuse (non-square, mismatched
+// sizes, results before compute) throws std::invalid_argument / std::logic_error; numerical failure
+// is a status.
 #pragma once
 
 #include <complex>
@@ -48,7 +51,8 @@ class GeneralizedEigenResult {
   int lwork_n_ = -1;  // the order lwork_ was queried for
   int lwork_ = 0;
   bool have_vectors_ = false;
-  double tolerance_ = -1.0;  // < 0: default
+  bool vectors_taken_ = false;  // moved out by take_eigenvectors()
+  double tolerance_ = -1.0;     // < 0: default
   EigenStatus status_ = EigenStatus::not_computed;
   VectorXcd eigenvalues_;
   std::vector<bool> infinite_;
@@ -58,6 +62,9 @@ class RealGeneralizedEigenSolver : public GeneralizedEigenResult {
  public:
   // Solves A x = lambda B x. a and b are copied (LAPACK overwrites its input).
   EigenStatus compute(const MatrixXd& a, const MatrixXd& b, bool vectors = true);
+  // The same on the caller's matrices, moved in: QZ overwrites them in place and they are
+  // freed before return (no copy). Same eigenvalues and vectors, bit for bit.
+  EigenStatus compute(MatrixXd&& a, MatrixXd&& b, bool vectors = true);
 
   // Eigenvalues: alpha/beta; an infinite one is +inf (real) and infinite(j) is true.
   // Right eigenvectors as complex columns: LAPACK's packing of a complex pair
@@ -72,8 +79,12 @@ class RealGeneralizedEigenSolver : public GeneralizedEigenResult {
   const MatrixXd& packed_eigenvectors() const;
   // 0: real eigenvalue; +1: first member of a pair; -1: second member.
   int pair_member(int j) const;
+  // Moves packed_eigenvectors() out (no copy); the eigenvector accessors throw afterwards,
+  // eigenvalues and pair_member() stay.
+  MatrixXd take_packed_eigenvectors();
 
  private:
+  EigenStatus solve(bool vectors);  // on a_, b_
   MatrixXd a_, b_, vr_;
   VectorXd alphar_, alphai_, beta_;
   std::vector<double> work_;
@@ -83,10 +94,15 @@ class ComplexGeneralizedEigenSolver : public GeneralizedEigenResult {
  public:
   // Solves A x = lambda B x.
   EigenStatus compute(const MatrixXcd& a, const MatrixXcd& b, bool vectors = true);
+  // In place on the caller's matrices, moved in and freed before return (see the real one).
+  EigenStatus compute(MatrixXcd&& a, MatrixXcd&& b, bool vectors = true);
 
   const MatrixXcd& eigenvectors() const;  // max |re|+|im| = 1 per column (LAPACK's scaling)
+  // Moves eigenvectors() out (no copy); the accessor throws afterwards.
+  MatrixXcd take_eigenvectors();
 
  private:
+  EigenStatus solve(bool vectors);  // on a_, b_
   MatrixXcd a_, b_, vr_;
   VectorXcd alpha_, beta_;
   std::vector<std::complex<double>> work_;

@@ -7,8 +7,11 @@
 #include <cmath>
 #include <optional>
 #include <stdexcept>
+#include <type_traits>
+#include <utility>
 
 #include "numeric/assembly.hpp"
+#include "numeric/column_blocks.hpp"
 #include "numeric/coupling.hpp"
 #include "numeric/equilibrate.hpp"
 #include "numeric/gemm.hpp"
@@ -27,13 +30,6 @@ struct Packing {
   std::vector<int> member;  // per column: 0 real, +1 first of a pair, -1 second
 };
 
-VectorXcd unpack(const MatrixXd& x, Eigen::Index j, const Packing& p) {
-  return packed_column(x, j, p.member[static_cast<std::size_t>(j)]);
-}
-VectorXcd unpack(const MatrixXcd& x, Eigen::Index j, const Packing&) {
-  return x.col(j);
-}
-
 Packing packing_of(const RealGeneralizedEigenSolver& s) {
   Packing p;
   for (int j = 0; j < s.size(); ++j) p.member.push_back(s.pair_member(j));
@@ -42,20 +38,57 @@ Packing packing_of(const RealGeneralizedEigenSolver& s) {
 Packing packing_of(const ComplexGeneralizedEigenSolver& s) {
   return Packing{std::vector<int>(static_cast<std::size_t>(s.size()), 0)};
 }
-const MatrixXd& stored_vectors(const RealGeneralizedEigenSolver& s) {
-  return s.packed_eigenvectors();
+MatrixXd take_vectors(RealGeneralizedEigenSolver& s) {
+  return s.take_packed_eigenvectors();
 }
-const MatrixXcd& stored_vectors(const ComplexGeneralizedEigenSolver& s) {
-  return s.eigenvectors();
+MatrixXcd take_vectors(ComplexGeneralizedEigenSolver& s) {
+  return s.take_eigenvectors();
 }
 
+// Root j of a product X = M * V[:, first..) computed for one block of columns of V.
+template <class M>
+VectorXcd unpack_in_block(const M& x, Eigen::Index j, Eigen::Index first, const Packing& p) {
+  if constexpr (std::is_same_v<typename M::Scalar, double>) {
+    return packed_column(x, j - first, p.member[static_cast<std::size_t>(j)]);
+  } else {
+    return x.col(j - first);
+  }
+}
+
+void store_pencil(SynthesisResult& r, MatrixXd& a, MatrixXd& b) {
+  r.a_real = to_dense(a);
+  a = MatrixXd();
+  r.b_real = to_dense(b);
+  b = MatrixXd();
+}
+void store_pencil(SynthesisResult& r, MatrixXcd& a, MatrixXcd& b) {
+  r.a_complex = to_dense(a);
+  a = MatrixXcd();
+  r.b_complex = to_dense(b);
+  b = MatrixXcd();
+}
+
+// Solves the assembled pencil and fills result.roots. Memory: the pencil is equilibrated and
+// solved in place (the solver takes it by move), the solver's eigenvectors are taken out and
+// scaled in place, residuals and spatial vectors are formed per block of columns; so at the
+// peak segment 3 holds the pencil and the vectors once (1.5 times the pencil), then the
+// vectors, the pencil again for the residuals, and the roots' spatial eigenvectors.
 template <class S, class Solver>
-void solve_and_fill(const Coupling& cp, const Assembled<S>& sys, const SynthesisOptions& options,
-                    const deck::Origins& origins, diag::Sink& sink, SynthesisResult& result) {
+void solve_and_fill(const Coupling& cp, Assembled<S>& sys, const std::vector<EigenMatrix<S>>& psi,
+                    const SynthesisOptions& options, const deck::Origins& origins, diag::Sink& sink,
+                    SynthesisResult& result) {
+  const Eigen::Index n = sys.a.rows();
+  const double norm_a = sys.a.norm(), norm_b = sys.b.norm();
+  EigenMatrix<S> a_s, b_s;  // the unscaled pencil for the residuals (and for IFOUT=1)
+  const bool reassemble = n >= kReassembleFrom;
+  if (!reassemble) a_s = sys.a, b_s = sys.b;
+  const VectorXd scale = equilibrate(sys.a, sys.b);
+  // (lambda A + B) w = 0 is LAPACK's B w = lambda (-A) w (state_form.hpp's solve_pencil).
+  sys.a = -sys.a;
   Solver solver;
-  EigenMatrix<S> a = sys.a, b = sys.b;
-  const VectorXd scale = equilibrate(a, b);
-  const EigenStatus st = solve_pencil(solver, a, b, true);
+  const EigenStatus st = solver.compute(std::move(sys.b), std::move(sys.a), true);
+  sys.a = EigenMatrix<S>();
+  sys.b = EigenMatrix<S>();
   if (st != EigenStatus::ok) {
     sink.error(origins.of("NCOMP"),
                std::string("segment 3: the eigensolution of the synthesized system failed: ") +
@@ -64,43 +97,83 @@ void solve_and_fill(const Coupling& cp, const Assembled<S>& sys, const Synthesis
   }
   const VectorXcd& values = solver.eigenvalues();
   std::vector<cdouble> finite;
-  std::vector<int> column;
+  std::vector<int> finite_of_column(static_cast<std::size_t>(n), -1);
   double largest = 0.0;
   for (Eigen::Index j = 0; j < values.size(); ++j) {
     if (solver.infinite()[static_cast<std::size_t>(j)]) {
       ++result.dropped_infinite;
       continue;
     }
+    finite_of_column[static_cast<std::size_t>(j)] = static_cast<int>(finite.size());
     finite.push_back(values(j));
-    column.push_back(static_cast<int>(j));
     largest = std::max(largest, std::abs(values(j)));
   }
-  // Back to unscaled coordinates, still in the solver's storage; then every product once.
+  // Back to unscaled coordinates, in place, still in the solver's storage.
   const Packing packing = packing_of(solver);
-  const EigenMatrix<S> v = scale.asDiagonal() * stored_vectors(solver);
-  const EigenMatrix<S> av = product(sys.a, v), bv = product(sys.b, v);
-  EigenMatrix<S> upper, lower;
-  spatial_halves(cp, sys, v, upper, lower);
+  EigenMatrix<S> v = take_vectors(solver);
+  for (Eigen::Index j = 0; j < v.cols(); ++j)
+    for (Eigen::Index i = 0; i < n; ++i) v(i, j) *= scale(i);
+  const auto blocks = column_blocks(packing.member, v.cols());
 
-  const double norm_a = sys.a.norm(), norm_b = sys.b.norm();
+  // Residuals ||(lambda A_s + B_s) w|| / ((|lambda| ||A_s|| + ||B_s||) ||w||) per root.
+  if (reassemble) {
+    // The same bits as the first assembly; its bases replace the first ones (freed before,
+    // so that they are not held twice).
+    sys.basis = std::vector<EigenMatrix<S>>();
+    Assembled<S> again = assemble(cp, psi);
+    a_s = std::move(again.a);
+    b_s = std::move(again.b);
+    sys.basis = std::move(again.basis);
+  }
+  std::vector<double> residual(finite.size(), 0.0);
+  for (const auto& [first, last] : blocks) {
+    const EigenMatrix<S> w = v.middleCols(first, last - first);
+    const EigenMatrix<S> aw = product(a_s, w), bw = product(b_s, w);
+    for (Eigen::Index col = first; col < last; ++col) {
+      const int f = finite_of_column[static_cast<std::size_t>(col)];
+      if (f < 0) continue;
+      const cdouble lambda = finite[static_cast<std::size_t>(f)];
+      const double res = (lambda * unpack_in_block(aw, col, first, packing) +
+                          unpack_in_block(bw, col, first, packing))
+                             .norm();
+      const double denom =
+          (std::abs(lambda) * norm_a + norm_b) * unpack_in_block(w, col, first, packing).norm();
+      residual[static_cast<std::size_t>(f)] = denom > 0.0 ? res / denom : res;
+    }
+  }
+  if (options.keep_system_matrices) {
+    store_pencil(result, a_s, b_s);
+  } else {
+    a_s = EigenMatrix<S>();
+    b_s = EigenMatrix<S>();
+  }
+
+  // The roots in print order, their spatial eigenvectors rebuilt block by block from the
+  // last block to the first, v shrinking behind them: the roots' vectors (sum NJ complex each,
+  // more than n reals on a train) grow while v gives its columns back.
   const bool velocity_half = options.rebuild == SynthesisOptions::Rebuild::velocity;
   const std::vector<int> order = print_order(finite);
-  result.roots.reserve(order.size());
-  for (int idx : order) {
-    const auto src = static_cast<std::size_t>(idx);
-    const Eigen::Index col = column[src];
-    Root r;
-    r.lambda = finite[src];
-    // A zero root (rigid body, at rounding level of the largest): see rebuild().
-    const bool zero = std::abs(r.lambda) <= 1e-10 * largest;
-    r.eigenvector = normalised(rebuild(unpack(upper, col, packing), unpack(lower, col, packing),
-                                       r.lambda, zero, velocity_half),
-                               r.dominant);
-    const VectorXcd w = unpack(v, col, packing);
-    const double res = (r.lambda * unpack(av, col, packing) + unpack(bv, col, packing)).norm();
-    const double denom = (std::abs(r.lambda) * norm_a + norm_b) * w.norm();
-    r.residual = denom > 0.0 ? res / denom : res;
-    result.roots.push_back(std::move(r));
+  std::vector<std::size_t> position(finite.size());
+  for (std::size_t k = 0; k < order.size(); ++k) position[static_cast<std::size_t>(order[k])] = k;
+  result.roots.resize(order.size());
+  EigenMatrix<S> upper, lower;
+  for (auto block = blocks.rbegin(); block != blocks.rend(); ++block) {
+    const auto [first, last] = *block;
+    spatial_halves(cp, sys, EigenMatrix<S>(v.middleCols(first, last - first)), upper, lower);
+    v.conservativeResize(Eigen::NoChange, first);
+    for (Eigen::Index col = first; col < last; ++col) {
+      const int f = finite_of_column[static_cast<std::size_t>(col)];
+      if (f < 0) continue;
+      Root& r = result.roots[position[static_cast<std::size_t>(f)]];
+      r.lambda = finite[static_cast<std::size_t>(f)];
+      // A zero root (rigid body, at rounding level of the largest): see rebuild().
+      const bool zero = std::abs(r.lambda) <= 1e-10 * largest;
+      r.eigenvector = normalised(
+          rebuild(unpack_in_block(upper, col, first, packing),
+                  unpack_in_block(lower, col, first, packing), r.lambda, zero, velocity_half),
+          r.dominant);
+      r.residual = residual[static_cast<std::size_t>(f)];
+    }
   }
 }
 
@@ -140,17 +213,15 @@ SynthesisResult synthesize(const std::vector<ComponentData>& edited, const deck:
   if (real) {
     Assembled<double> sys = assemble(cp, real_psi);
     result.system_size = static_cast<int>(sys.a.rows());
-    solve_and_fill<double, RealGeneralizedEigenSolver>(cp, sys, options, origins, sink, result);
-    result.a_real = to_dense(sys.a);
-    result.b_real = to_dense(sys.b);
+    solve_and_fill<double, RealGeneralizedEigenSolver>(cp, sys, real_psi, options, origins, sink,
+                                                       result);
   } else {
     std::vector<MatrixXcd> psi;
     for (const auto& inst : cp.instances) psi.push_back(view(inst.data->eigenvectors));
     Assembled<cdouble> sys = assemble(cp, psi);
     result.system_size = static_cast<int>(sys.a.rows());
-    solve_and_fill<cdouble, ComplexGeneralizedEigenSolver>(cp, sys, options, origins, sink, result);
-    result.a_complex = to_dense(sys.a);
-    result.b_complex = to_dense(sys.b);
+    solve_and_fill<cdouble, ComplexGeneralizedEigenSolver>(cp, sys, psi, options, origins, sink,
+                                                           result);
   }
   return result;
 }

@@ -19,6 +19,9 @@ struct SynthesisOptions {
   };
   Form form = Form::automatic;
   Rebuild rebuild = Rebuild::velocity;
+  // Keep A_s, B_s in the result (a_real/b_real or a_complex/b_complex): IFOUT=1 prints them.
+  // Without, the result is smaller by the whole pencil.
+  bool keep_system_matrices = true;
 };
 
 SynthesisResult synthesize(const std::vector<ComponentData>& edited, const deck::Segment3& s,

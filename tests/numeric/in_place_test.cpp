@@ -1,0 +1,227 @@
+// The memory-lean paths of issue 6: the solvers' in-place compute (pencil moved in,
+// eigenvectors moved out) against the copying one, bit for bit; and a synthesis large enough
+// for segment 3's blocked residuals and rebuild (>= 256 states: the pencil handed to the
+// solver and assembled again, products in column blocks) against the complex form, against
+// the bare dggev on its own matrices, and with and without A_s, B_s kept in the result.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <numeric>
+#include <random>
+#include <stdexcept>
+
+#include "numeric/column_blocks.hpp"
+#include "numeric/generalized_eigen.hpp"
+#include "numeric/segments.hpp"
+#include "numeric/synthesis.hpp"
+#include "random_system.hpp"
+
+namespace dynalist::numeric {
+namespace {
+
+template <class M>
+M random_matrix(std::mt19937& rng, Eigen::Index n) {
+  std::normal_distribution<double> n01(0.0, 1.0);
+  M m(n, n);
+  for (Eigen::Index j = 0; j < n; ++j)
+    for (Eigen::Index i = 0; i < n; ++i) {
+      if constexpr (std::is_same_v<typename M::Scalar, double>)
+        m(i, j) = n01(rng);
+      else
+        m(i, j) = {n01(rng), n01(rng)};
+    }
+  return m;
+}
+
+TEST(RealSolverInPlace, SameBitsAsTheCopyingCompute) {
+  std::mt19937 rng(11);
+  const MatrixXd a = random_matrix<MatrixXd>(rng, 40), b = random_matrix<MatrixXd>(rng, 40);
+  RealGeneralizedEigenSolver copying, in_place;
+  ASSERT_EQ(copying.compute(a, b), EigenStatus::ok);
+  // A solver that has solved before (its own matrices allocated): the moved-in matrices must
+  // not come back holding the solver's old storage.
+  ASSERT_EQ(in_place.compute(b, a), EigenStatus::ok);
+  MatrixXd a_moved = a, b_moved = b;
+  ASSERT_EQ(in_place.compute(std::move(a_moved), std::move(b_moved)), EigenStatus::ok);
+  EXPECT_EQ(a_moved.size(), 0);
+  EXPECT_EQ(b_moved.size(), 0);
+  EXPECT_EQ(in_place.eigenvalues(), copying.eigenvalues());
+  EXPECT_EQ(in_place.infinite(), copying.infinite());
+  EXPECT_EQ(in_place.packed_eigenvectors(), copying.packed_eigenvectors());
+  int pairs = 0;
+  for (int j = 0; j < 40; ++j) {
+    EXPECT_EQ(in_place.pair_member(j), copying.pair_member(j));
+    pairs += in_place.pair_member(j) == 1;
+  }
+  EXPECT_GT(pairs, 0) << "the test pencil should have complex pairs";
+
+  const MatrixXd taken = in_place.take_packed_eigenvectors();
+  EXPECT_EQ(taken, copying.packed_eigenvectors());
+  EXPECT_THROW((void)in_place.packed_eigenvectors(), std::logic_error);
+  EXPECT_THROW((void)in_place.eigenvectors(), std::logic_error);
+  EXPECT_EQ(in_place.eigenvalues(), copying.eigenvalues()) << "eigenvalues stay after the take";
+  // The next compute gives vectors again.
+  ASSERT_EQ(in_place.compute(a, b), EigenStatus::ok);
+  EXPECT_EQ(in_place.packed_eigenvectors(), copying.packed_eigenvectors());
+}
+
+TEST(ComplexSolverInPlace, SameBitsAsTheCopyingCompute) {
+  std::mt19937 rng(12);
+  const MatrixXcd a = random_matrix<MatrixXcd>(rng, 30), b = random_matrix<MatrixXcd>(rng, 30);
+  ComplexGeneralizedEigenSolver copying, in_place;
+  ASSERT_EQ(copying.compute(a, b), EigenStatus::ok);
+  MatrixXcd a_moved = a, b_moved = b;
+  ASSERT_EQ(in_place.compute(std::move(a_moved), std::move(b_moved)), EigenStatus::ok);
+  EXPECT_EQ(a_moved.size(), 0);
+  EXPECT_EQ(in_place.eigenvalues(), copying.eigenvalues());
+  EXPECT_EQ(in_place.eigenvectors(), copying.eigenvectors());
+  const MatrixXcd taken = in_place.take_eigenvectors();
+  EXPECT_EQ(taken, copying.eigenvectors());
+  EXPECT_THROW((void)in_place.eigenvectors(), std::logic_error);
+}
+
+TEST(SolverInPlace, MisuseStillThrows) {
+  RealGeneralizedEigenSolver s;
+  EXPECT_THROW(s.compute(MatrixXd::Zero(2, 3), MatrixXd::Zero(2, 3)), std::invalid_argument);
+  EXPECT_THROW((void)s.take_packed_eigenvectors(), std::logic_error);
+  MatrixXd a = MatrixXd::Identity(3, 3), b = MatrixXd::Identity(3, 3);
+  ASSERT_EQ(s.compute(std::move(a), std::move(b), false), EigenStatus::ok);
+  EXPECT_THROW((void)s.take_packed_eigenvectors(), std::logic_error);  // not requested
+}
+
+std::vector<std::pair<Eigen::Index, Eigen::Index>> expected(
+    std::initializer_list<std::pair<Eigen::Index, Eigen::Index>> b) {
+  return b;
+}
+
+TEST(ColumnBlocks, WholeBelowTheThresholdEvenAboveWithPairsKeptTogether) {
+  EXPECT_TRUE(column_blocks({}, 0).empty());
+  EXPECT_EQ(column_blocks(std::vector<int>(255, 0), 255), expected({{0, 255}}));
+  // 304 real roots: 128, then the rest (176 < 192) in one.
+  EXPECT_EQ(column_blocks(std::vector<int>(304, 0), 304), expected({{0, 128}, {128, 304}}));
+  // 520: no block narrower than 64.
+  EXPECT_EQ(column_blocks(std::vector<int>(520, 0), 520),
+            expected({{0, 128}, {128, 256}, {256, 384}, {384, 520}}));
+  // A pair at columns 127, 128 stays in the first block.
+  std::vector<int> member(400, 0);
+  member[127] = 1, member[128] = -1;
+  EXPECT_EQ(column_blocks(member, 400), expected({{0, 129}, {129, 257}, {257, 400}}));
+  // Every block of a pencil of pairs starts on a pair's first column.
+  // One real root first and one last, pairs between: every pair starts at an odd column.
+  std::vector<int> pairs(1400, 0);
+  for (std::size_t j = 1; j + 1 < pairs.size(); j += 2) pairs[j] = 1, pairs[j + 1] = -1;
+  Eigen::Index covered = 0;
+  for (const auto& [first, last] : column_blocks(pairs, 1400)) {
+    EXPECT_EQ(first, covered);
+    EXPECT_NE(pairs[static_cast<std::size_t>(first)], -1) << first;
+    EXPECT_GE(last - first, kBlock / 2);
+    covered = last;
+  }
+  EXPECT_EQ(covered, 1400);
+}
+
+// Body (4 rigid + 20 free) and two trucks (2 constraint + 64 free), every mode kept:
+// 2*4 + 40 + 2*128 = 304 states, above segment 3's threshold for the blocked paths.
+struct Large {
+  std::vector<ComponentData> edited;
+  deck::Segment3 syn;
+};
+
+const Large& large() {
+  static const Large l = [] {
+    std::mt19937 rng(5);
+    const auto body = testing::random_component(rng, 2.0, 0, 4, 20);
+    const auto truck = testing::random_component(rng, 1.0, 2, 0, 64);
+    Large out;
+    out.syn = testing::random_constraints(rng, body, truck);
+    deck::Origins origins;
+    diag::Sink sink;
+    std::vector<ComponentData> file = {compute_component_modes(truck.component, origins, sink),
+                                       compute_component_modes(body.component, origins, sink)};
+    deck::Segment2 all;
+    for (const auto& c : file) {
+      all.nmode2.push_back(c.mode_count());
+      std::vector<int> modes(static_cast<std::size_t>(c.mode_count()));
+      std::iota(modes.begin(), modes.end(), 1);
+      all.modes.push_back(modes);
+    }
+    out.edited = edit_modes(file, all, origins, sink);
+    return out;
+  }();
+  return l;
+}
+
+SynthesisResult synthesize_large(SynthesisOptions options) {
+  deck::Origins origins;
+  diag::Sink sink;
+  return synthesize(large().edited, large().syn, origins, sink, options);
+}
+
+TEST(LargeSynthesis, BlockedResidualsAreThoseOfEachRoot) {
+  const SynthesisResult r = synthesize_large({});
+  ASSERT_TRUE(r.real_form);
+  ASSERT_EQ(r.system_size, 304);
+  ASSERT_EQ(r.roots.size(), 304u);
+  ASSERT_EQ(r.a_real.rows, 304);
+  // A residual taken with another root's vector or eigenvalue (a block or pair mix-up) is
+  // of order one; each root's own is at rounding level.
+  double worst = 0.0, sum = 0.0;
+  for (const Root& root : r.roots) {
+    worst = std::max(worst, root.residual);
+    sum += root.residual;
+  }
+  EXPECT_LT(worst, 1e-12);
+  EXPECT_GT(sum, 0.0);
+
+  // The eigenvalues are those of the bare dggev on the result's own A_s, B_s.
+  RealGeneralizedEigenSolver bare;
+  ASSERT_EQ(bare.compute(view(r.b_real), MatrixXd(-view(r.a_real)), false), EigenStatus::ok);
+  double largest = 0.0;
+  for (const Root& root : r.roots) largest = std::max(largest, std::abs(root.lambda));
+  for (const Root& root : r.roots) {
+    double nearest = 1e300;
+    for (Eigen::Index j = 0; j < bare.eigenvalues().size(); ++j)
+      nearest = std::min(nearest, std::abs(bare.eigenvalues()(j) - root.lambda));
+    EXPECT_LT(nearest, 1e-9 * largest) << root.lambda;
+  }
+}
+
+TEST(LargeSynthesis, RealFormAgreesWithTheComplexForm) {
+  SynthesisOptions complex;
+  complex.form = SynthesisOptions::Form::complex_only;
+  const SynthesisResult r = synthesize_large({});
+  const SynthesisResult c = synthesize_large(complex);
+  ASSERT_FALSE(c.real_form);
+  ASSERT_EQ(r.roots.size(), c.roots.size());
+  double largest = 0.0;
+  for (const Root& root : r.roots) largest = std::max(largest, std::abs(root.lambda));
+  for (std::size_t k = 0; k < r.roots.size(); ++k) {
+    ASSERT_LT(std::abs(r.roots[k].lambda - c.roots[k].lambda), 1e-9 * largest) << k;
+    EXPECT_LT(c.roots[k].residual, 1e-12);
+    // Normalised on the same dominant component, the rebuilt vectors agree (a pair's Re/Im
+    // columns read from the wrong block would not).
+    if (r.roots[k].dominant != c.roots[k].dominant) continue;  // a near tie of moduli
+    double diff = 0.0;
+    for (std::size_t i = 0; i < r.roots[k].eigenvector.size(); ++i)
+      diff = std::max(diff, std::abs(r.roots[k].eigenvector[i] - c.roots[k].eigenvector[i]));
+    EXPECT_LT(diff, 1e-6) << "root " << k;
+  }
+}
+
+TEST(LargeSynthesis, WithoutTheSystemMatricesTheRootsAreTheSame) {
+  SynthesisOptions lean;
+  lean.keep_system_matrices = false;
+  const SynthesisResult kept = synthesize_large({});
+  const SynthesisResult r = synthesize_large(lean);
+  EXPECT_TRUE(r.a_real.empty());
+  EXPECT_TRUE(r.b_real.empty());
+  ASSERT_EQ(r.roots.size(), kept.roots.size());
+  for (std::size_t k = 0; k < r.roots.size(); ++k) {
+    EXPECT_EQ(r.roots[k].lambda, kept.roots[k].lambda);
+    EXPECT_EQ(r.roots[k].residual, kept.roots[k].residual);
+    EXPECT_EQ(r.roots[k].eigenvector, kept.roots[k].eigenvector);
+  }
+}
+
+}  // namespace
+}  // namespace dynalist::numeric
