@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <new>
 #include <optional>
 #include <sstream>
@@ -22,6 +23,7 @@
 #include "listing/blocks.hpp"
 #include "listing/printer.hpp"
 #include "numeric/segments.hpp"
+#include "numeric/synthesis.hpp"
 #include "tape/tape.hpp"
 
 namespace dynalist::cli {
@@ -74,11 +76,13 @@ diag::Diagnostic time_limit_error(diag::SourceRef step, long long seconds) {
 // Runs the steps of one job, printing as it goes.
 class JobRunner {
  public:
+  // `stream` is the listing file a streaming printer writes to (null for a collecting one).
   JobRunner(const RunOptions& options, const LoadedJob& job, listing::Printer& printer,
-            diag::Sink& sink)
+            std::ostream* stream, diag::Sink& sink)
       : options_(options),
         job_(job),
         p_(printer),
+        stream_(stream),
         sink_(sink),
         tapes_(options.tape_dir.empty() ? default_tape_dir(options.input) : options.tape_dir) {
     const auto& jc = job_.run.job.job;
@@ -99,7 +103,9 @@ class JobRunner {
     tapes_.commit();
   }
 
-  const std::vector<numeric::SynthesisResult>& results() const { return results_; }
+  // The segment 3 results, kept only when --json asks for them (a 50-car train's roots are
+  // 20 MB); moved out, the runner's own are gone.
+  std::vector<numeric::SynthesisResult> take_results() { return std::move(results_); }
   int current_card() const { return current_card_; }
   // The step running (its $START card), for errors that arise outside the deck (tapes).
   const diag::SourceRef& current_where() const { return current_where_; }
@@ -118,8 +124,16 @@ class JobRunner {
         options_.reproducible ? 0.0 : static_cast<double>(*jc->time_limit_seconds),
         jc->cm_words.value_or(0), "TIME LIMIT");
     time_limit::Fallback f;
-    f.listing = p_.text() + tail.text();
     f.listing_path = options_.listing_out;
+    if (p_.streaming() && stream_) {
+      // The listing file already holds everything up to here: the handler keeps that much.
+      stream_->flush();
+      const auto at = static_cast<long long>(stream_->tellp());
+      f.listing = tail.text();
+      f.listing_offset = at >= 0 ? at : 0;
+    } else {
+      f.listing = p_.text() + tail.text();
+    }
     // Every diagnostic so far (the deck's, the earlier steps', this step's up to here), then
     // the TIME LIMIT line: what standard error would have carried had the job ended normally.
     std::vector<diag::Diagnostic> so_far = sink_.all();
@@ -208,16 +222,19 @@ class JobRunner {
       throw diag::InputError("no edited component data file");
     }
     listing::print_synthesis_input(p_, s);
-    auto result = numeric::synthesize(file->components, s, step.origins, sink_);
+    numeric::SynthesisOptions options;
+    options.keep_system_matrices = s.ifout != 0;  // only IFOUT=1 prints A_s and B_s
+    auto result = numeric::synthesize(file->components, s, step.origins, sink_, options);
     listing::print_segment3_summary(p_, result);
     if (s.ifout != 0) listing::print_synthesis_intermediate(p_, result);
     listing::print_results(p_, result);
-    results_.push_back(std::move(result));
+    if (!options_.results_json.empty()) results_.push_back(std::move(result));
   }
 
   const RunOptions& options_;
   const LoadedJob& job_;
   listing::Printer& p_;
+  std::ostream* stream_;
   diag::Sink& sink_;
   tape::TapeDirectory tapes_;
   std::vector<numeric::SynthesisResult> results_;
@@ -322,7 +339,6 @@ void check_json_field_length(const deck::Run& run, diag::Sink& sink) {
 
 int run_job(const RunOptions& options, std::ostream& err) {
   diag::Sink sink;
-  listing::Printer printer;
   int status = exit_ok;
   std::optional<LoadedJob> job;
   std::string dayfile_status = "JOB COMPLETED";
@@ -334,6 +350,21 @@ int run_job(const RunOptions& options, std::ostream& err) {
       return exit_input;
     }
   }
+  // A listing file is written as the job goes (a 50-car train prints 1.26 million lines: held
+  // in memory they would be the job's largest object); standard output gets the collected
+  // listing at the end, after the diagnostics, as before.
+  std::ofstream listing_file;
+  if (!options.listing_out.empty()) {
+    listing_file.open(options.listing_out, std::ios::binary | std::ios::trunc);
+    if (!listing_file) {
+      err << options.listing_out << ": error: cannot write the file (the job was not run)\n";
+      return exit_input;
+    }
+  }
+  const auto printer_storage = options.listing_out.empty()
+                                   ? std::make_unique<listing::Printer>()
+                                   : std::make_unique<listing::Printer>(listing_file);
+  listing::Printer& printer = *printer_storage;
   try {
     job = load_job(options.input, options.read, sink);
     if (job->kind == InputKind::json) check_json_field_length(job->run, sink);
@@ -357,10 +388,10 @@ int run_job(const RunOptions& options, std::ostream& err) {
 
   std::vector<numeric::SynthesisResult> results;
   if (status == exit_ok) {
-    JobRunner runner(options, *job, printer, sink);
+    JobRunner runner(options, *job, printer, printer.streaming() ? &listing_file : nullptr, sink);
     try {
       runner.run_all();
-      results = runner.results();
+      results = runner.take_results();
     } catch (const diag::InputError&) {
       status = exit_input;
     } catch (const tape::TapeError& e) {
@@ -408,10 +439,14 @@ int run_job(const RunOptions& options, std::ostream& err) {
   attach_card_images(all, options.input, shown.card_images);
   diag::print(err, all);
   if (options.listing_out.empty()) {
-    std::cout << printer.text();
+    std::cout << printer.view();
     std::cout.flush();
-  } else if (!write_text(options.listing_out, printer.text(), err)) {
-    return exit_input;
+  } else {
+    listing_file.close();
+    if (!listing_file) {
+      err << options.listing_out << ": error: cannot write the file\n";
+      return exit_input;
+    }
   }
   if (status == exit_ok && !options.results_json.empty()) {
     if (!write_text(options.results_json, json::results_to_json(results), err)) return exit_input;

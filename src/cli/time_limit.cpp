@@ -35,8 +35,17 @@ extern "C" void on_cpu_limit(int) {
   const Fallback* f = g_fallback.load();
   if (f) {
     int fd = STDOUT_FILENO;
-    if (!f->listing_path.empty())
+    if (!f->listing_path.empty() && f->listing_offset >= 0) {
+      // A streamed listing: keep what it held at the step's start, write the tail after it.
+      fd = ::open(f->listing_path.c_str(), O_WRONLY | O_CLOEXEC);
+      if (fd >= 0) {
+        const int truncated = ::ftruncate(fd, static_cast<off_t>(f->listing_offset));
+        (void)truncated;  // /dev/null cannot be truncated, and need not be
+        ::lseek(fd, static_cast<off_t>(f->listing_offset), SEEK_SET);
+      }
+    } else if (!f->listing_path.empty()) {
       fd = ::open(f->listing_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    }
     if (fd >= 0) write_all(fd, f->listing);
     write_all(STDERR_FILENO, f->message);
     for (const std::string& path : f->remove_files) ::unlink(path.c_str());
