@@ -1,7 +1,7 @@
 // `dynalist deck` and `dynalist hunt`: the hunting analysis of section 5 of the report.
 #include <CLI/CLI.hpp>
-
 #include <iostream>
+#include <map>
 #include <sstream>
 
 #include "cli/app.hpp"
@@ -34,17 +34,28 @@ void add_hunting_commands(CLI::App& app, int& status) {
 
   static hunt::HuntOptions hunt_options;
   static std::string speeds;
-  auto* hunt_cmd = app.add_subcommand("hunt", "speed sweep: tracked modes, critical speeds, hunting plot");
+  auto* hunt_cmd =
+      app.add_subcommand("hunt", "speed sweep: tracked modes, critical speeds, hunting plot");
   hunt_cmd->add_option("vehicle", hunt_options.vehicle_path, "VEHICLE.json")->required();
   hunt_cmd->add_option("--speeds", speeds, "FROM:TO:STEP in ft/s")->required();
-  hunt_cmd->add_option("--keep", hunt_options.keep, "keep the N lowest modes per truck (default: all)");
+  hunt_cmd->add_option("--keep", hunt_options.keep,
+                       "keep the N lowest modes per truck (default: all)");
   hunt_cmd->add_option("--json", hunt_options.json_out, "write the results as JSON");
   hunt_cmd->add_option("--csv", hunt_options.csv_out, "write one CSV row per speed and mode");
-  hunt_cmd->add_option("--plot", hunt_options.plot_out, "draw the hunting plot (OUT.svg or OUT.png)");
+  hunt_cmd->add_option("--plot", hunt_options.plot_out,
+                       "draw the hunting plot (OUT.svg or OUT.png)");
   hunt_cmd->add_option("--threads", hunt_options.threads, "worker threads (default: every core)");
+  static const std::map<std::string, hunt::SweepSolver> solvers = {
+      {"continuation", hunt::SweepSolver::continuation}, {"qz", hunt::SweepSolver::qz}};
+  hunt_cmd
+      ->add_option("--solver", hunt_options.solver,
+                   "continuation (default: each speed from the last, QZ to restart) or qz (QZ at "
+                   "every speed, as in 1974)")
+      ->transform(CLI::CheckedTransformer(solvers, CLI::ignore_case));
   hunt_cmd->callback([&status] {
     if (!parse_speed_range(speeds, hunt_options)) {
-      std::cerr << "dynalist hunt: error: --speeds takes FROM:TO:STEP in ft/s, not '" << speeds << "'\n";
+      std::cerr << "dynalist hunt: error: --speeds takes FROM:TO:STEP in ft/s, not '" << speeds
+                << "'\n";
       status = exit_input;
       return;
     }

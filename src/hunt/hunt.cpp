@@ -99,12 +99,12 @@ bool check_options(const HuntOptions& o, diag::Sink& sink) {
 }  // namespace
 
 HuntResult analyze(const VehicleModel& model, const std::vector<double>& speeds, int threads,
-                   const SweepProgress& progress, double xtol) {
+                   const SweepProgress& progress, double xtol, SweepSolver solver) {
   HuntResult r;
   r.vehicle_name = model.vehicle().name;
   r.truck_modes_kept = model.keep();
   r.speeds = speeds;
-  const auto sweep = run_sweep(model, speeds, threads, progress);
+  const auto sweep = run_sweep(model, speeds, threads, progress, solver);
   r.tracks = track_modes(sweep);
   r.labels = track_labels(r.tracks);
   r.crossings = find_crossings(
@@ -121,7 +121,7 @@ int run_hunt(const HuntOptions& o, std::ostream& out, std::ostream& err) {
     const VehicleModel model(v, o.keep);
     const auto speeds = speed_grid(o.from, o.to, o.step);
     ProgressBar bar(err, o.progress);
-    const HuntResult r = analyze(model, speeds, o.threads, std::ref(bar));
+    const HuntResult r = analyze(model, speeds, o.threads, std::ref(bar), 1e-3, o.solver);
 
     bool ok = true;
     if (!o.json_out.empty()) ok &= write_file(o.json_out, hunt_to_json(r), sink);

@@ -19,6 +19,7 @@ struct HuntOptions {
   std::string json_out, csv_out, plot_out;  // empty: not written; plot: OUT.png or OUT.svg
   bool progress = true;  // a progress bar on stderr if it is a terminal and the sweep is slow
   int threads = 0;       // 0: every core
+  SweepSolver solver = SweepSolver::continuation;  // qz: QZ at every speed, as in 1974
 };
 
 // Reads the vehicle, sweeps, tracks, refines the crossings, writes the outputs and prints the
@@ -36,6 +37,7 @@ int run_deck_from_vehicle(const DeckFromVehicleOptions& options, std::ostream& e
 
 // The analysis without files: sweep, tracking, labels, refined crossings (xtol ft/s).
 HuntResult analyze(const VehicleModel& model, const std::vector<double>& speeds, int threads,
-                   const SweepProgress& progress = {}, double xtol = 1e-3);
+                   const SweepProgress& progress = {}, double xtol = 1e-3,
+                   SweepSolver solver = SweepSolver::continuation);
 
 }  // namespace dynalist::hunt
