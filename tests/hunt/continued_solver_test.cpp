@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "hunt/hunt.hpp"
 #include "hunt/sweep.hpp"
 #include "hunt/vehicle.hpp"
 
@@ -153,6 +154,23 @@ TEST(ContinuedSweep, RestartsWhereTheJumpIsTooLarge) {
     EXPECT_LT(std::abs(far[j].lambda - want[j].lambda), 1e-9 * std::abs(want[j].lambda));
   }
   EXPECT_GE(solver.qz_starts(), before);
+}
+
+}  // namespace
+
+namespace {
+
+// The whole analysis (tracking, Brent) gives the same crossings with either solver.
+TEST(ContinuedSweep, SameCriticalSpeedWithEitherSolver) {
+  const VehicleModel model(dynalist::hunt::tvs14_vehicle(), -1);
+  const auto speeds = speed_grid(500.0, 900.0, 2.0);
+  const auto c = analyze(model, speeds, 2, {}, 1e-3, SweepSolver::continuation);
+  const auto q = analyze(model, speeds, 2, {}, 1e-3, SweepSolver::qz);
+  ASSERT_FALSE(q.crossings.empty());
+  ASSERT_EQ(c.crossings.size(), q.crossings.size());
+  for (std::size_t i = 0; i < q.crossings.size(); ++i) {
+    EXPECT_NEAR(c.crossings[i].speed, q.crossings[i].speed, 0.01);
+  }
 }
 
 }  // namespace
