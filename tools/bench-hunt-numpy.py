@@ -189,8 +189,10 @@ def main():
             if b.get("aggregate_name") != "median":
                 continue
             ms = b["real_time"] if b["time_unit"] == "ms" else b["real_time"] / 1e6
-            threads = b["run_name"].split("/")[1]
-            print(f"C++ ({threads} thread(s)): {ms:.1f} ms; numpy/C++ = {numpy_s * 1e3 / ms:.1f}x")
+            name, threads = b["run_name"].split("/")[:2]
+            how = "QZ at every speed" if name.endswith("Qz") else "continuation"
+            print(f"C++ {how} ({threads} thread(s)): {ms:.1f} ms; "
+                  f"numpy/C++ = {numpy_s * 1e3 / ms:.1f}x")
     return 0
 
 

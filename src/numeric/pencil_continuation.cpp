@@ -202,7 +202,9 @@ void PencilContinuation::find_clusters() {
         continue;
       }
       const cdouble li = values_(si), lj = values_(sj);
-      if (std::norm(li - lj) > cluster_gap * cluster_gap * std::max(std::norm(li), std::norm(lj))) {
+      const double gap =
+          member_[static_cast<std::size_t>(si)] == 0 ? real_cluster_gap : cluster_gap;
+      if (std::norm(li - lj) > gap * gap * std::max(std::norm(li), std::norm(lj))) {
         continue;
       }
       int& ci = cluster_[static_cast<std::size_t>(si)];
@@ -233,6 +235,7 @@ void PencilContinuation::find_clusters() {
 // the cluster's new columns x'_m = sum_i x_i C_im, i.e. the real transform whose 2 x 2 block
 // (i, m) is [[Re C_im, Im C_im], [-Im C_im, Re C_im]].
 bool PencilContinuation::diagonalise_clusters() {
+  unseparated_ = false;
   for (const auto& members : clusters_) {
     const auto k = static_cast<Eigen::Index>(members.size());
     if (k < 2) continue;
@@ -355,9 +358,15 @@ bool PencilContinuation::diagonalise_real_cluster(const std::vector<Eigen::Index
       (h - MatrixXd(h.diagonal().asDiagonal())).cwiseAbs().maxCoeff() <= 1e-13 * std::abs(mean)) {
     return true;
   }
+  // Roots a hair apart and a coupling still larger than that (early steps): the block's
+  // roots may come out complex. Leave it for a later step; compute() does not accept a
+  // solution until every cluster has been separated.
   Eigen::EigenSolver<MatrixXd> es(h);
   if (es.info() != Eigen::Success) return false;
-  if (es.eigenvalues().imag().cwiseAbs().maxCoeff() != 0.0) return false;
+  if (es.eigenvalues().imag().cwiseAbs().maxCoeff() != 0.0) {
+    unseparated_ = true;
+    return true;
+  }
   MatrixXd c = es.eigenvectors().real();
   // Each eigenvector to the member it resembles most, scaled to 1 there (C near I).
   MatrixXd t(k, k);
@@ -496,7 +505,7 @@ ContinuationStatus PencilContinuation::compute(const MatrixXd& a, const MatrixXd
     multiply_into(b, x_, q_);
     // After a small step the remaining error is about its square: check the residual
     // before paying for another full step.
-    if (last_step < 1e-6) {
+    if (last_step < 1e-6 && !unseparated_) {
       measure_residual(na, nb);
       if (residual_ <= residual_tolerance_) break;
     }
@@ -519,7 +528,8 @@ ContinuationStatus PencilContinuation::compute(const MatrixXd& a, const MatrixXd
     const double step = newton_correction();
     if (!(step < 0.5)) return status_;
     // At rounding level, or no longer shrinking there: P and Q are those of X.
-    if ((step < 1e-11 && off_inverse < 1e-11) || (step < 1e-9 && step > 0.1 * previous)) {
+    if (!unseparated_ &&
+        ((step < 1e-11 && off_inverse < 1e-11) || (step < 1e-9 && step > 0.1 * previous))) {
       multiply_into(a, x_, p_);  // the blocks' changes of basis moved X since P and Q
       multiply_into(b, x_, q_);
       measure_residual(na, nb);

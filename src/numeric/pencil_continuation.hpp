@@ -66,6 +66,9 @@ class PencilContinuation {
 
   // Pairs closer than this (relative) are separated as a cluster, not by Newton steps.
   static constexpr double cluster_gap = 0.05;
+  // Real roots: only near-doubles (real clusters are diagonalised by a general solver, and a
+  // wide one may hold two near-doubles whose rounding makes its roots complex).
+  static constexpr double real_cluster_gap = 1e-4;
 
   void set_max_iterations(int n) { max_iterations_ = n; }
   void set_residual_tolerance(double t) { residual_tolerance_ = t; }
@@ -84,6 +87,7 @@ class PencilContinuation {
   MatrixXd x_, w_, p_, q_, e_, f_, tmp_;
   MatrixXd x_last_, w_last_, x_previous_, w_previous_;  // for the secant step
   bool have_previous_ = false;
+  bool unseparated_ = false;  // a real cluster left for a later step
   Eigen::PartialPivLU<MatrixXd> lu_;
   std::vector<int> member_;
   std::vector<Eigen::Index> block_;  // first column of each block (1 or 2 columns)
