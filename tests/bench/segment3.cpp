@@ -68,6 +68,7 @@ void BM_Synthesize520(benchmark::State& state) {
   SynthesisOptions options;
   options.form =
       state.range(0) ? SynthesisOptions::Form::real_only : SynthesisOptions::Form::complex_only;
+  options.keep_system_matrices = false;  // as `dynalist run` for IFOUT=0
   deck::Origins origins;
   diag::Sink sink;
   int size = 0;

@@ -5,7 +5,8 @@
 //   BM_TrainJob/N/keep         the whole job in-process through cli::run_job (read, segments
 //                              1-3, listing to /dev/null, tapes), as `dynalist run` runs it
 //   BM_TrainRead/N             deck::read_deck_file alone
-//   BM_TrainSynthesis/N        segment 3 alone (numeric::synthesize) on the edited modes
+//   BM_TrainSynthesis/N        segment 3 alone (numeric::synthesize, A_s and B_s not kept, as
+//                              for IFOUT=0) on the edited modes
 //   BM_TrainBareGgev/N         the bare LAPACK call (dggev, right vectors) on the very final
 //                              matrices segment 3 assembled: the floor segment 3 is held to
 //   BM_TrainPeakMemory/N       the built `dynalist run` as a child process: its peak RSS
@@ -34,6 +35,7 @@
 #include "numeric/eigen_bridge.hpp"
 #include "numeric/generalized_eigen.hpp"
 #include "numeric/segments.hpp"
+#include "numeric/synthesis.hpp"
 
 extern char** environ;
 
@@ -236,9 +238,11 @@ void BM_TrainSynthesis(benchmark::State& state) {
   const int cars = static_cast<int>(state.range(0));
   const Prepared& p = prepared(cars, 12);
   bool real = false;
+  numeric::SynthesisOptions options;  // as `dynalist run` calls it for IFOUT=0
+  options.keep_system_matrices = false;
   for (auto _ : state) {
     diag::Sink sink;
-    const auto r = numeric::synthesize(p.edited, *p.syn, *p.syn_origins, sink);
+    const auto r = numeric::synthesize(p.edited, *p.syn, *p.syn_origins, sink, options);
     real = r.real_form;
     benchmark::DoNotOptimize(r.roots.data());
   }
