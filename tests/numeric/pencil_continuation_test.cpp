@@ -117,6 +117,36 @@ TEST(PencilContinuation, EigenvectorsSatisfyThePencil) {
   }
 }
 
+// Two identical structures, coupled by a hair (two identical trucks under one body): every
+// root is doubled to 1e-10. Newton alone would divide rounding by that gap; the clusters are
+// separated exactly, and the roots are QZ's. With damping heavy enough for real roots too.
+TEST(PencilContinuation, SeparatesNearDoubleRoots) {
+  for (const double damping : {0.05, 40.0}) {
+    std::mt19937 rng(13);
+    MatrixXd m1, c1, k1;
+    structure(5, rng, m1, c1, k1);
+    c1 *= damping;
+    auto twin = [](const MatrixXd& x) {
+      MatrixXd y = MatrixXd::Zero(10, 10);
+      y.topLeftCorner(5, 5) = x;
+      y.bottomRightCorner(5, 5) = x;
+      return y;
+    };
+    MatrixXd k = twin(k1);
+    k(0, 5) = k(5, 0) = 1e-10 * k1(0, 0);
+    const MatrixXd m = twin(m1), c = twin(c1), dc = 0.003 * twin(c1);
+    PencilContinuation cont = started(state_pencil(m, c, k));
+    for (int step = 1; step <= 15; ++step) {
+      const Pencil p = state_pencil(m, c + step * dc, k);
+      ASSERT_EQ(cont.compute(p.a, p.b, step > 1 ? 1.0 : 0.0), ContinuationStatus::converged)
+          << "damping " << damping << " step " << step;
+      EXPECT_LT(cont.residual(), 1e-12);
+      EXPECT_LT(worst_root_error(cont.eigenvalues(), qz_roots(p)), 1e-9);
+      EXPECT_LT(worst_root_error(qz_roots(p), cont.eigenvalues()), 1e-9);
+    }
+  }
+}
+
 // A change of coordinates between two pencils (what a new component basis does to the
 // synthesized pencil): told about it, the continuation converges as if nothing happened.
 TEST(PencilContinuation, FollowsAChangeOfCoordinates) {
