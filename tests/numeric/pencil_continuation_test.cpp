@@ -119,9 +119,10 @@ TEST(PencilContinuation, EigenvectorsSatisfyThePencil) {
 
 // Two identical structures, coupled by a hair (two identical trucks under one body): every
 // root is doubled to 1e-10. Newton alone would divide rounding by that gap; the clusters are
-// separated exactly, and the roots are QZ's. With damping heavy enough for real roots too.
+// separated exactly, and the roots are QZ's. With damping heavy enough for real roots too
+// (overdamped, as the wheelsets at low speed), where pairs also split into real roots.
 TEST(PencilContinuation, SeparatesNearDoubleRoots) {
-  for (const double damping : {0.05, 40.0}) {
+  for (const double damping : {0.05, 4000.0}) {
     std::mt19937 rng(13);
     MatrixXd m1, c1, k1;
     structure(5, rng, m1, c1, k1);
@@ -136,14 +137,25 @@ TEST(PencilContinuation, SeparatesNearDoubleRoots) {
     k(0, 5) = k(5, 0) = 1e-10 * k1(0, 0);
     const MatrixXd m = twin(m1), c = twin(c1), dc = 0.003 * twin(c1);
     PencilContinuation cont = started(state_pencil(m, c, k));
+    int restarts = 0, converged = 0;
     for (int step = 1; step <= 15; ++step) {
       const Pencil p = state_pencil(m, c + step * dc, k);
-      ASSERT_EQ(cont.compute(p.a, p.b, step > 1 ? 1.0 : 0.0), ContinuationStatus::converged)
-          << "damping " << damping << " step " << step;
+      if (cont.compute(p.a, p.b, step > 1 ? 1.0 : 0.0) != ContinuationStatus::converged) {
+        // Allowed where a pair splits into two real roots (no smooth continuation there):
+        // the caller starts again from QZ, as the sweep does.
+        // Even the polish of a QZ start may refuse (a pair at its split point): then the
+        // caller keeps QZ's answer. Either way the continuation must not return wrong roots.
+        ++restarts;
+        cont = started(p);
+        if (cont.compute(p.a, p.b) != ContinuationStatus::converged) continue;
+      }
+      ++converged;
       EXPECT_LT(cont.residual(), 1e-12);
       EXPECT_LT(worst_root_error(cont.eigenvalues(), qz_roots(p)), 1e-9);
       EXPECT_LT(worst_root_error(qz_roots(p), cont.eigenvalues()), 1e-9);
     }
+    EXPECT_LE(restarts, 3) << "damping " << damping;
+    EXPECT_GE(converged, 12) << "damping " << damping;
   }
 }
 
