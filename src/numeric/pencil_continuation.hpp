@@ -13,7 +13,9 @@
 // each diagonal block brought back to that canonical form by a 2 x 2 change of the pair's
 // columns; then X <- X (I + F), W <- (I - F) W, where F solves the block Sylvester equations
 // D_i F_ij - F_ij D_j = -E_ij (closed forms, see the .cpp). Quadratic convergence while the
-// perturbation is small against the gaps between eigenvalues. It reports not_converged
+// perturbation is small against the gaps between eigenvalues; roots closer than that (the
+// near-double roots of two identical trucks) form clusters that Newton converges as a whole and
+// that are then separated by a small eigenproblem of their own. It reports not_converged
 // rather than guess when it is not (a root moving too far, two roots too close, a pair
 // turning into two real roots, a singular A): the caller then restarts from QZ.
 #pragma once
