@@ -64,15 +64,7 @@ void ContinuedSolver::State::truck_modes(double speed) {
     truck_started = start(truck, truck_a, truck_b);
   }
   numeric::ComponentData& d = file[0];
-  d.name = t.comnam;
-  d.nj = t.nj;
-  d.ncon = t.ncon;
-  d.nrigs = t.nrigs;
-  d.nfree = t.nfree;
-  d.mass = t.amass;
-  d.damping = t.damp;
-  d.stiffness = t.stiff;
-  d.phi = t.phi;
+  numeric::store_input(d, t);
   if (truck_started) {
     numeric::store_modes(d, truck.eigenvalues(), truck.eigenvectors(), truck.pair_members(),
                          std::vector<bool>(static_cast<std::size_t>(truck.size()), false));

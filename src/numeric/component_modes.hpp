@@ -11,6 +11,9 @@
 
 namespace dynalist::numeric {
 
+// The component's input as its ComponentData holds it (name, sizes, M, C, K, PHI), no modes.
+void store_input(ComponentData& out, const deck::Component& c);
+
 // The 2*NFREE state pencil (lambda A + B) z = 0 of the component's free coordinates:
 // PHI_f^T (M, C, K) PHI_f in the state form of state_form.hpp.
 void free_state_pencil(const deck::Component& c, MatrixXd& a, MatrixXd& b);

@@ -68,6 +68,18 @@ void normalise_mode(Eigen::Ref<VectorXcd> v) {
 
 }  // namespace
 
+void store_input(ComponentData& out, const deck::Component& c) {
+  out.name = c.comnam;
+  out.nj = c.nj;
+  out.ncon = c.ncon;
+  out.nrigs = c.nrigs;
+  out.nfree = c.nfree;
+  out.mass = c.amass;
+  out.damping = c.damp;
+  out.stiffness = c.stiff;
+  out.phi = c.phi;
+}
+
 void free_state_pencil(const deck::Component& c, MatrixXd& a, MatrixXd& b) {
   const auto phi = view(c.phi);
   const Eigen::Index nf = c.nfree, first_free = c.ncon + c.nrigs;
@@ -115,15 +127,7 @@ ComponentData compute_component_modes(const deck::Component& c, const deck::Orig
                                       diag::Sink& sink) {
   check_component(c, origins, sink);
   ComponentData out;
-  out.name = c.comnam;
-  out.nj = c.nj;
-  out.ncon = c.ncon;
-  out.nrigs = c.nrigs;
-  out.nfree = c.nfree;
-  out.mass = c.amass;
-  out.damping = c.damp;
-  out.stiffness = c.stiff;
-  out.phi = c.phi;
+  store_input(out, c);
   out.eigenvectors = ComplexMatrix(2 * c.nfree, 0);
   if (c.nfree == 0) return out;
 
