@@ -563,7 +563,8 @@ deck::Run run_from_json(const std::string& path, std::string_view text, diag::Si
   json doc;
   try {
     doc = json::parse(text.begin(), text.end());
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {
+    // parse_error, and out_of_range for a number beyond double (1E999): both the file's fault
     sink.error({path, 0, 0, ""}, std::string("not valid JSON: ") + e.what());
     throw diag::InputError("not valid JSON");
   }
