@@ -146,7 +146,8 @@ Vehicle parse_vehicle(const std::string& text, const std::string& file, diag::Si
   nlohmann::json doc;
   try {
     doc = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {
+    // parse_error, and out_of_range for a number beyond double (1E999): the file's fault
     sink.error(diag::SourceRef{file, 0, 0, {}}, std::string("not valid JSON: ") + e.what());
     sink.throw_if_errors();
   }

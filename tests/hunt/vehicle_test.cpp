@@ -222,6 +222,16 @@ TEST(VehicleFile, ErrorsNameTheJsonPath) {
   EXPECT_EQ(first_error(legacy_text()), "no error");
 }
 
+// A number beyond double is the file's fault (status 2), not an internal error (the fuzzer
+// found it in the JSON model reader; the vehicle reader had the same gap).
+TEST(VehicleFile, NumberBeyondDoubleIsAnInputError) {
+  dynalist::diag::Sink sink;
+  EXPECT_THROW(parse_vehicle("{\"name\": \"x\", \"wheelset_mass\": 1E999}", "car.json", sink),
+               dynalist::diag::InputError);
+  ASSERT_EQ(sink.all().size(), 1u);
+  EXPECT_EQ(sink.all()[0].where.file, "car.json");
+}
+
 TEST(VehicleFile, MissingFileIsAnInputError) {
   dynalist::diag::Sink sink;
   EXPECT_THROW(read_vehicle_file("/nonexistent/car.json", sink), dynalist::diag::InputError);
