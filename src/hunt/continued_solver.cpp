@@ -4,9 +4,11 @@
 #include <optional>
 
 #include "numeric/assembly.hpp"
+#include "numeric/assembly_plan.hpp"
 #include "numeric/component_modes.hpp"
 #include "numeric/coupling.hpp"
 #include "numeric/equilibrate.hpp"
+#include "numeric/gemm.hpp"
 #include "numeric/pencil_continuation.hpp"
 #include "numeric/root_order.hpp"
 #include "numeric/segments.hpp"
@@ -26,11 +28,12 @@ struct ContinuedSolver::State {
   std::vector<numeric::ComponentData> file;    // the truck at the last speed, the body
   std::vector<numeric::ComponentData> edited;  // never resized: the coupling points into it
   std::optional<numeric::Coupling> coupling;
+  std::optional<numeric::AssemblyPlan> plan;  // the coupling's assembly, the truck refreshed
   numeric::PencilContinuation truck, system;
   bool truck_started = false, system_started = false;
   VectorXd scale;             // the system pencil's equilibration at the last QZ start
   std::vector<MatrixXd> psi;  // each instance's real mode basis at the last speed
-  MatrixXd truck_a, truck_b;
+  MatrixXd truck_a, truck_b, sys_a, sys_b, v, upper, lower;
   double last_speed = NAN, previous_speed = NAN;
   double secant = 0.0;  // (V - V_last) / (V_last - V_previous): the predictor's step ratio
   int qz_starts = 0, newton_iterations = 0;
@@ -86,57 +89,59 @@ std::optional<std::vector<ModeSample>> ContinuedSolver::State::solve(double spee
   auto kept = numeric::edit_modes(file, model.edit_step(), none, sink);
   for (std::size_t i = 0; i < kept.size(); ++i) edited[i] = std::move(kept[i]);
   if (!coupling) coupling = numeric::couple(edited, model.synthesis_step(), none, sink);
-
-  std::vector<MatrixXd> basis;
-  for (const auto& inst : coupling->instances) {
-    auto b = numeric::real_mode_basis(*inst.data);
-    if (!b) return std::nullopt;  // a split pair: only the complex form can take it
-    basis.push_back(std::move(*b));
+  if (!plan) {
+    plan.emplace(*coupling);
+  } else {
+    plan->refresh(&edited[0]);
   }
-  numeric::Assembled<double> sys = numeric::assemble(*coupling, basis);
+  if (!plan->ok()) return std::nullopt;  // a split pair: only the complex form can take it
+  plan->assemble(sys_a, sys_b);
 
   bool ok = false;
-  if (system_started && system.size() == sys.a.rows()) {
+  if (system_started && system.size() == sys_a.rows() && psi.size() == plan->instances()) {
     // The previous solution in this speed's coordinates: eta_new = Psi_new^+ Psi_old eta_old,
-    // scaled as the pencil is.
-    bool same_shape = psi.size() == basis.size();
-    for (std::size_t k = 0; same_shape && k < basis.size(); ++k) {
-      same_shape = psi[k].rows() == basis[k].rows() && psi[k].cols() == basis[k].cols();
-    }
-    if (same_shape) {
-      for (std::size_t k = 0; k < basis.size(); ++k) {
-        const Eigen::Index m = basis[k].cols();
-        if (m == 0) continue;
-        const Eigen::Index at = sys.eta_offset[k];
+    // scaled as the pencil is. The instances of one component share their modes: one carry.
+    auto same = [](const MatrixXd& x, const MatrixXd& y) {
+      return x.rows() == y.rows() && x.cols() == y.cols() && x == y;
+    };
+    std::size_t held = plan->instances();  // the instance whose carry is held
+    MatrixXd carry;
+    for (std::size_t k = 0; k < plan->instances(); ++k) {
+      const MatrixXd& basis = plan->modes(k);
+      const Eigen::Index m = basis.cols();
+      if (m == 0) continue;
+      if (held == plan->instances() || !same(plan->modes(held), basis) || !same(psi[held], psi[k])) {
         // Square when every mode is kept (an LU does); a least-squares fit otherwise.
-        const MatrixXd carry = basis[k].rows() == m
-                                   ? MatrixXd(basis[k].partialPivLu().solve(psi[k]))
-                                   : MatrixXd(basis[k].colPivHouseholderQr().solve(psi[k]));
-        const VectorXd d = scale.segment(at, m);
-        system.change_coordinates(at, d.cwiseInverse().asDiagonal() * carry * d.asDiagonal());
+        carry = basis.rows() == m ? MatrixXd(basis.partialPivLu().solve(psi[k]))
+                                  : MatrixXd(basis.colPivHouseholderQr().solve(psi[k]));
+        held = k;
       }
-      sys.a = scale.asDiagonal() * sys.a * scale.asDiagonal();
-      sys.b = scale.asDiagonal() * sys.b * scale.asDiagonal();
-      ok = continue_from_last(system, sys.a, sys.b);
-      if (!ok) {  // back to the unscaled pencil for a fresh start
-        const VectorXd inv = scale.cwiseInverse();
-        sys.a = inv.asDiagonal() * sys.a * inv.asDiagonal();
-        sys.b = inv.asDiagonal() * sys.b * inv.asDiagonal();
-      }
+      const Eigen::Index at = plan->eta_offset(k);
+      const VectorXd d = scale.segment(at, m);
+      system.change_coordinates(at, d.cwiseInverse().asDiagonal() * carry * d.asDiagonal());
+    }
+    sys_a = scale.asDiagonal() * sys_a * scale.asDiagonal();
+    sys_b = scale.asDiagonal() * sys_b * scale.asDiagonal();
+    ok = continue_from_last(system, sys_a, sys_b);
+    if (!ok) {  // back to the unscaled pencil for a fresh start
+      const VectorXd inv = scale.cwiseInverse();
+      sys_a = inv.asDiagonal() * sys_a * inv.asDiagonal();
+      sys_b = inv.asDiagonal() * sys_b * inv.asDiagonal();
     }
   }
   if (!ok) {
-    scale = numeric::equilibrate(sys.a, sys.b);
-    ok = system_started = start(system, sys.a, sys.b);
+    scale = numeric::equilibrate(sys_a, sys_b);
+    ok = system_started = start(system, sys_a, sys_b);
   }
-  psi = std::move(basis);
+  psi.resize(plan->instances());
+  for (std::size_t k = 0; k < plan->instances(); ++k) psi[k] = plan->modes(k);
   if (!ok) return std::nullopt;
 
   // The eigenvectors back in unscaled system coordinates, then on the spatial coordinates as
-  // segment 3 rebuilds them (numeric/assembly.hpp).
-  const MatrixXd v = scale.asDiagonal() * system.packed_eigenvectors();
-  MatrixXd upper, lower;
-  numeric::spatial_halves(*coupling, sys, v, upper, lower);
+  // segment 3 rebuilds them (numeric/assembly.hpp), through the plan's maps.
+  v = scale.asDiagonal() * system.packed_eigenvectors();
+  numeric::multiply_into(plan->upper_map(), v, upper);
+  numeric::multiply_into(plan->lower_map(), v, lower);
   const VectorXcd& values = system.eigenvalues();
   const double largest = values.cwiseAbs().maxCoeff();
   std::vector<ModeSample> modes;

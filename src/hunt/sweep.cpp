@@ -1,6 +1,9 @@
 #include "hunt/sweep.hpp"
 
 #include <atomic>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 #include <chrono>
 #include <cmath>
 #include <exception>
@@ -57,10 +60,31 @@ std::vector<ModeSample> VehicleModel::solve(double speed) const {
   return hunting_modes(synthesize(speed));
 }
 
+namespace {
+
+// Every speed allocates and frees small matrices while its results pile up behind them, at
+// the top of the worker's heap. glibc hands a free top above 128 KB back to the kernel and
+// faults it in again at the next speed: a fifth of the sweep's time went to that (measured,
+// docs/performance.md section 6). Keeping freed memory (process-wide, as mallopt is) and
+// growing the heap 16 MB at a time stops it; the memory is the program's peak either way.
+void keep_freed_memory() {
+#if defined(__GLIBC__)
+  static const bool once = [] {
+    mallopt(M_TRIM_THRESHOLD, 256 << 20);
+    mallopt(M_TOP_PAD, 16 << 20);
+    return true;
+  }();
+  (void)once;
+#endif
+}
+
+}  // namespace
+
 std::vector<SpeedModes> run_sweep(const VehicleModel& model, const std::vector<double>& speeds,
                                   int threads, const SweepProgress& progress, SweepSolver solver,
                                   SweepStats* stats) {
   numeric::use_single_threaded_blas();  // small products from our own threads
+  keep_freed_memory();
   const std::size_t n = speeds.size();
   const std::size_t chunks = (n + sweep_chunk - 1) / sweep_chunk;
   std::vector<SpeedModes> out(n);

@@ -54,7 +54,7 @@ enum class SweepSolver { continuation, qz };
 // Speeds are solved in chunks of this many consecutive grid points, each chunk from a QZ
 // start: the chunks, not the threads, decide where QZ runs, so any number of threads gives
 // the same bits.
-inline constexpr std::size_t sweep_chunk = 50;
+inline constexpr std::size_t sweep_chunk = 100;
 
 struct SweepStats {
   int qz_starts = 0;          // QZ solutions of the continuation (truck and system)

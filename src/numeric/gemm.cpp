@@ -55,6 +55,25 @@ void multiply_into(const MatrixXd& a, const MatrixXd& b, MatrixXd& c, double alp
   dgemm_("N", "N", &m, &n, &k, &alpha, a.data(), &m, b.data(), &k, &beta, c.data(), &m, 1, 1);
 }
 
+void dgemm(char op_a, char op_b, int m, int n, int k, double alpha, const double* a, int lda,
+           const double* b, int ldb, double beta, double* c, int ldc) {
+  if (m == 0 || n == 0) return;
+  dgemm_(&op_a, &op_b, &m, &n, &k, &alpha, a, &lda, b, &ldb, &beta, c, &ldc, 1, 1);
+}
+
+void multiply_transposed_into(const MatrixXd& a, const MatrixXd& b, MatrixXd& c, double alpha,
+                              double beta) {
+  if (a.rows() != b.rows()) throw std::invalid_argument("product: inner dimensions differ");
+  if (c.rows() != a.cols() || c.cols() != b.cols()) c.setZero(a.cols(), b.cols());
+  if (c.size() == 0 || a.rows() == 0) {
+    c *= beta;
+    return;
+  }
+  const int m = static_cast<int>(a.cols()), n = static_cast<int>(b.cols()),
+            k = static_cast<int>(a.rows());
+  dgemm_("T", "N", &m, &n, &k, &alpha, a.data(), &k, b.data(), &k, &beta, c.data(), &m, 1, 1);
+}
+
 MatrixXcd product(const MatrixXcd& a, const MatrixXcd& b) {
   check(a, b);
   MatrixXcd c(a.rows(), b.cols());

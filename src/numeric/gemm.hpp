@@ -18,5 +18,12 @@ void use_single_threaded_blas();
 // for loops that multiply matrices of one size many times (the sweep's continuation).
 void multiply_into(const MatrixXd& a, const MatrixXd& b, MatrixXd& c, double alpha = 1.0,
                    double beta = 0.0);
+// BLAS dgemm itself, for blocks of column-major storage (an Eigen block's data() and
+// outerStride()): C = alpha op(A) op(B) + beta C, op = 'N' or 'T', C m x n.
+void dgemm(char op_a, char op_b, int m, int n, int k, double alpha, const double* a, int lda,
+           const double* b, int ldb, double beta, double* c, int ldc);
+// The same with a transposed: c = alpha * a^T * b + beta * c.
+void multiply_transposed_into(const MatrixXd& a, const MatrixXd& b, MatrixXd& c,
+                              double alpha = 1.0, double beta = 0.0);
 
 }  // namespace dynalist::numeric

@@ -136,10 +136,15 @@ void PencilContinuation::change_coordinates(Eigen::Index first, const MatrixXd& 
   }
   // x_new = S x_old; the pencil is then about S^-T A S^-1, so P = A X becomes S^-T P and
   // W = P^-1 becomes W S^T.
+  const int mi = static_cast<int>(m), n = static_cast<int>(x_.cols());
   auto apply = [&](MatrixXd& x, MatrixXd& w) {
-    tmp_.noalias() = s * x.middleRows(first, m);
+    tmp_.resize(m, n);  // S X(first.., :)
+    dgemm('N', 'N', mi, n, mi, 1.0, s.data(), mi, x.data() + first, static_cast<int>(x.rows()),
+          0.0, tmp_.data(), mi);
     x.middleRows(first, m) = tmp_;
-    tmp_.noalias() = w.middleCols(first, m) * s.transpose();
+    tmp_.resize(n, m);  // W(:, first..) S^T
+    dgemm('N', 'T', n, mi, mi, 1.0, w.col(first).data(), static_cast<int>(w.rows()), s.data(), mi,
+          0.0, tmp_.data(), n);
     w.middleCols(first, m) = tmp_;
   };
   apply(x_, w_);
@@ -393,6 +398,37 @@ bool PencilContinuation::diagonalise_real_cluster(const std::vector<Eigen::Index
   return true;
 }
 
+// A cluster's columns are a basis of its invariant subspace that diagonalise_clusters()
+// chooses anew at every parameter: from one solution to the next that basis turns within the
+// subspace by as much as the roots' tiny gap lets it, so a secant through the two would
+// extrapolate the turn, not the subspace's motion (a first-order error; measured: first
+// Newton steps of 1e-3 instead of 1e-5). The previous solution's cluster columns are
+// therefore first expressed in the last one's basis: X_prev,C R with R = W_prev,C X_last,C
+// (the coefficients of the last columns in the previous subspace), W_prev,C by R^-1. W is
+// (A X)^-1, so R = W_prev,C A X_last,C, with this pencil's A: any R near the true one does.
+void PencilContinuation::align_previous_clusters(const MatrixXd& a) {
+  for (const auto& members : clusters_) {
+    if (members.size() < 2) continue;
+    std::vector<Eigen::Index> cols;
+    for (const Eigen::Index s : members) {
+      cols.push_back(s);
+      if (member_[static_cast<std::size_t>(s)] != 0) cols.push_back(s + 1);
+    }
+    const auto k = static_cast<Eigen::Index>(cols.size());
+    MatrixXd ax(a.rows(), k);
+    for (Eigen::Index j = 0; j < k; ++j) ax.col(j).noalias() = a * x_.col(cols[static_cast<std::size_t>(j)]);
+    MatrixXd r(k, k);
+    for (Eigen::Index i = 0; i < k; ++i) {
+      r.row(i).noalias() = w_previous_.row(cols[static_cast<std::size_t>(i)]) * ax;
+    }
+    Eigen::PartialPivLU<MatrixXd> lu(r);
+    const MatrixXd ri = lu.inverse();
+    if (!ri.allFinite()) continue;
+    transform_columns(x_previous_, cols, r);
+    transform_rows(w_previous_, cols, ri);
+  }
+}
+
 // F from the off-diagonal blocks of E (see the top of this file); returns max |F|.
 double PencilContinuation::newton_correction() {
   const Eigen::Index n = x_.cols();
@@ -492,6 +528,7 @@ ContinuationStatus PencilContinuation::compute(const MatrixXd& a, const MatrixXd
     x_last_ = x_;
     w_last_ = w_;
     if (extrapolate != 0.0 && have_previous_) {
+      align_previous_clusters(a);
       x_ += extrapolate * (x_ - x_previous_);
       w_ += extrapolate * (w_ - w_previous_);
     }

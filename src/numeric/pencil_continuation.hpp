@@ -79,6 +79,7 @@ class PencilContinuation {
   // false if a pair's block has real eigenvalues; clustered_only: the clusters' blocks only
   bool canonical_blocks(bool clustered_only = false);
   void find_clusters();
+  void align_previous_clusters(const MatrixXd& a);
   bool diagonalise_clusters();
   bool diagonalise_pair_of_pairs(Eigen::Index s0, Eigen::Index s1, const MatrixXcd& h);
   bool diagonalise_real_cluster(const std::vector<Eigen::Index>& members);

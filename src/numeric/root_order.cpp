@@ -55,15 +55,45 @@ std::vector<int> mode_order(const std::vector<cdouble>& roots) {
   return p;
 }
 
+// Keys are only formatted where two moduli are close enough to round to the same ten
+// digits: the rounding is monotone, so moduli further apart than its relative spacing (1e-9,
+// at most) are already in key order. Sorting by modulus first and then each run of close
+// moduli by key gives the order a sort by key alone would, at a few snprintf calls instead of
+// one per root (the sweep orders its roots at every speed).
 std::vector<int> print_order(const std::vector<cdouble>& roots) {
-  std::vector<int> p = identity(roots.size());
-  std::vector<double> key(roots.size());
-  for (std::size_t i = 0; i < roots.size(); ++i) key[i] = modulus_key(roots[i]);
-  std::sort(p.begin(), p.end(), [&](int a, int b) {
+  const std::size_t n = roots.size();
+  std::vector<int> p = identity(n);
+  std::vector<double> mod(n);
+  for (std::size_t i = 0; i < n; ++i) mod[i] = std::abs(roots[i]);
+  auto before = [&](int a, int b) {
     const auto ua = static_cast<std::size_t>(a), ub = static_cast<std::size_t>(b);
-    if (key[ua] != key[ub]) return key[ua] > key[ub];
+    const double ka = modulus_key(roots[ua]), kb = modulus_key(roots[ub]);
+    if (ka != kb) return ka > kb;
     return within_modulus_before(roots[ua], roots[ub]);
+  };
+  bool finite = true;
+  for (const double m : mod) finite = finite && std::isfinite(m);
+  if (!finite) {  // NaN has no place in a sort by modulus: every key, as formatted
+    std::sort(p.begin(), p.end(), before);
+    return p;
+  }
+  std::sort(p.begin(), p.end(), [&](int a, int b) {
+    return mod[static_cast<std::size_t>(a)] > mod[static_cast<std::size_t>(b)];
   });
+  constexpr double close = 4e-9;  // four times the keys' largest relative spacing
+  std::size_t start = 0;
+  while (start < n) {
+    std::size_t end = start + 1;
+    while (end < n && mod[static_cast<std::size_t>(p[end - 1])] - mod[static_cast<std::size_t>(p[end])] <=
+                          close * mod[static_cast<std::size_t>(p[end - 1])]) {
+      ++end;
+    }
+    if (end - start > 1) {
+      std::sort(p.begin() + static_cast<std::ptrdiff_t>(start),
+                p.begin() + static_cast<std::ptrdiff_t>(end), before);
+    }
+    start = end;
+  }
   return p;
 }
 

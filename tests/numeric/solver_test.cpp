@@ -1,6 +1,8 @@
 // The dggev / zggev solver classes and the two root orders.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <complex>
 #include <random>
 #include <stdexcept>
 
@@ -98,6 +100,40 @@ TEST(RootOrder, PrintOrderDescendingByTenDigitModulus) {
   sort_print_order(sorted);
   EXPECT_EQ(sorted[0], cdouble(-30, 40));
   EXPECT_EQ(sorted[1], cdouble(-3, -4));
+}
+
+// print_order formats keys only for runs of close moduli: it must give the order of a plain
+// sort by key, ties included, also where moduli straddle a rounding boundary of the tenth digit.
+TEST(RootOrder, PrintOrderEqualsTheSortByKeyOnNearTies) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> phase(-3.14159, 3.14159);
+  std::uniform_int_distribution<int> pick(0, 5);
+  const double bases[] = {1.2345678905, 9.9999999995, 1.0, 4.4444444444, 7.0e-3, 3.0e5};
+  for (int trial = 0; trial < 300; ++trial) {
+    std::vector<cdouble> roots;
+    for (int k = 0; k < 24; ++k) {
+      const double m = bases[pick(rng)] * (1.0 + 1e-10 * (pick(rng) - 2.5));
+      roots.push_back(k % 7 == 0 ? cdouble(-m, 0.0) : std::polar(m, phase(rng)));
+      if (k % 5 == 0) roots.push_back(std::conj(roots.back()));
+    }
+    std::vector<int> expected(roots.size());
+    for (std::size_t i = 0; i < expected.size(); ++i) expected[i] = static_cast<int>(i);
+    std::sort(expected.begin(), expected.end(), [&](int a, int b) {
+      const cdouble x = roots[static_cast<std::size_t>(a)], y = roots[static_cast<std::size_t>(b)];
+      const double kx = modulus_key(x), ky = modulus_key(y);
+      if (kx != ky) return kx > ky;
+      if ((x.imag() < 0.0) != (y.imag() < 0.0)) return x.imag() < 0.0;
+      if (x.real() != y.real()) return x.real() < y.real();
+      return x.imag() < y.imag();
+    });
+    // Compared as values: identical roots (the generator makes some) have no order.
+    const std::vector<int> got = print_order(roots);
+    for (std::size_t i = 0; i < got.size(); ++i) {
+      ASSERT_EQ(roots[static_cast<std::size_t>(got[i])],
+                roots[static_cast<std::size_t>(expected[i])])
+          << "trial " << trial << " position " << i;
+    }
+  }
 }
 
 }  // namespace
