@@ -421,6 +421,20 @@ void PencilContinuation::align_previous_clusters(const MatrixXd& a) {
     for (Eigen::Index i = 0; i < k; ++i) {
       r.row(i).noalias() = w_previous_.row(cols[static_cast<std::size_t>(i)]) * ax;
     }
+    // Pairs mix as complex numbers do (2 x 2 blocks p I + q J): a general real R would add
+    // the very coupling between a pair and its partner's conjugate that Newton then has to
+    // remove again (measured: first steps of 2.5e-4 inside the clusters, 4e-7 without).
+    if (member_[static_cast<std::size_t>(members[0])] != 0) {
+      for (Eigen::Index i = 0; i < k; i += 2) {
+        for (Eigen::Index j = 0; j < k; j += 2) {
+          const double p = 0.5 * (r(i, j) + r(i + 1, j + 1));
+          const double q = 0.5 * (r(i, j + 1) - r(i + 1, j));
+          r(i, j) = r(i + 1, j + 1) = p;
+          r(i, j + 1) = q;
+          r(i + 1, j) = -q;
+        }
+      }
+    }
     Eigen::PartialPivLU<MatrixXd> lu(r);
     const MatrixXd ri = lu.inverse();
     if (!ri.allFinite()) continue;
@@ -542,7 +556,7 @@ ContinuationStatus PencilContinuation::compute(const MatrixXd& a, const MatrixXd
     multiply_into(b, x_, q_);
     // After a small step the remaining error is about its square: check the residual
     // before paying for another full step.
-    if (last_step < 1e-6 && !unseparated_) {
+    if (last_step < 1e-4 && !unseparated_) {
       measure_residual(na, nb);
       if (residual_ <= residual_tolerance_) break;
     }

@@ -72,6 +72,9 @@ class PencilContinuation {
   // wide one may hold two near-doubles whose rounding makes its roots complex).
   static constexpr double real_cluster_gap = 1e-4;
 
+  // A root is accepted when its residual() is at most this (set_residual_tolerance).
+  static constexpr double residual_tolerance_default = 1e-12;
+
   void set_max_iterations(int n) { max_iterations_ = n; }
   void set_residual_tolerance(double t) { residual_tolerance_ = t; }
 
@@ -100,7 +103,7 @@ class PencilContinuation {
   int iterations_ = 0;
   int max_iterations_ = 8;
   double residual_ = 0.0;
-  double residual_tolerance_ = 1e-12;
+  double residual_tolerance_ = residual_tolerance_default;
   ContinuationStatus status_ = ContinuationStatus::not_started;
 };
 

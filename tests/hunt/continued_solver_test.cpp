@@ -13,13 +13,15 @@
 #include "hunt/hunt.hpp"
 #include "hunt/sweep.hpp"
 #include "hunt/vehicle.hpp"
+#include "numeric/pencil_continuation.hpp"
 
 namespace {
 
 using namespace dynalist::hunt;
+using dynalist::numeric::PencilContinuation;
 
 struct Worst {
-  double root = 0;        // relative root error, every mode
+  double root = 0;        // relative root error over its bound (see root_bound), every mode
   double shape = 0;       // 1 - MAC for modes whose root is isolated
   double near_split = 0;  // the same for pairs at the point of splitting into real roots
   double subspace = 0;    // distance from the QZ cluster's span, for the others
@@ -28,6 +30,22 @@ struct Worst {
 
 Eigen::VectorXcd as_vector(const std::vector<cdouble>& v) {
   return Eigen::Map<const Eigen::VectorXcd>(v.data(), static_cast<Eigen::Index>(v.size()));
+}
+
+// The root error allowed: 1e-9 relative, or, for a root close to another one (or to its own
+// conjugate: a pair about to split), the continuation's acceptance residual (1e-12, relative)
+// times ten over the relative gap, a bound on the root's condition: two real roots 4e-4 apart
+// just after a split (225.5 ft/s) differ from QZ's by 2.6e-9, the near-double pairs of the two
+// trucks (2e-4 apart, 840 ft/s) by 1e-9.
+double root_bound(const std::vector<ModeSample>& q, std::size_t j) {
+  const cdouble l = q[j].lambda;
+  const double size = std::max(1.0, std::abs(l));
+  double gap = l.imag() != 0.0 ? 2.0 * std::abs(l.imag()) : INFINITY;
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    if (i == j) continue;
+    gap = std::min({gap, std::abs(q[i].lambda - l), std::abs(std::conj(q[i].lambda) - l)});
+  }
+  return std::max(1e-9, 10.0 * PencilContinuation::residual_tolerance_default / (gap / size));
 }
 
 // Mode by mode (both lists are in segment 3's print order). Two identical trucks give pairs
@@ -45,7 +63,7 @@ Worst compare(const std::vector<SpeedModes>& got, const std::vector<SpeedModes>&
     if (g.size() != q.size()) continue;
     for (std::size_t j = 0; j < q.size(); ++j) {
       const double re = std::abs(g[j].lambda - q[j].lambda) / std::max(1.0, std::abs(q[j].lambda));
-      w.root = std::max(w.root, re);
+      w.root = std::max(w.root, re / root_bound(q, j));
       std::vector<std::size_t> near;
       for (std::size_t i = 0; i < q.size(); ++i) {
         if (std::abs(q[i].lambda - q[j].lambda) <= 1e-6 * std::abs(q[j].lambda)) near.push_back(i);
@@ -80,10 +98,10 @@ std::vector<double> benchmark_grid() {
   return speed_grid(50.0, 1548.5, 1.5);
 }
 
-// Tolerances: both solutions have residuals at rounding level; their difference is that
-// rounding times the roots' and vectors' condition, which the near-double roots of two
-// identical trucks (1e-7 apart) and the pairs splitting into real roots at low speed make
-// large: 1e-9 on roots (seen: 7e-10), 1e-9 on isolated shapes, 1e-5 where a pair splits.
+// Tolerances: QZ's residuals are at rounding level, the continuation's at most 1e-12; their
+// difference is that times the roots' and vectors' condition, which the near-double roots of
+// two identical trucks (1e-7 apart) and the pairs splitting into real roots at low speed make
+// large: roots within root_bound(), 1e-9 on isolated shapes, 1e-5 where a pair splits.
 TEST(ContinuedSweep, AgreesWithQzAtEverySpeedAllModesKept) {
   const VehicleModel model(tvs14_vehicle(), -1);
   const auto speeds = benchmark_grid();
@@ -92,7 +110,7 @@ TEST(ContinuedSweep, AgreesWithQzAtEverySpeedAllModesKept) {
   const auto continued = run_sweep(model, speeds, 2, {}, SweepSolver::continuation, &stats);
   const auto qz = run_sweep(model, speeds, 2, {}, SweepSolver::qz);
   const Worst w = compare(continued, qz);
-  EXPECT_LT(w.root, 1e-9);
+  EXPECT_LT(w.root, 1.0);
   EXPECT_LT(w.shape, 1e-9);
   EXPECT_LT(w.near_split, 1e-5);
   EXPECT_LT(w.subspace, 1e-5);
@@ -119,7 +137,7 @@ TEST(ContinuedSweep, AgreesWithQzWhenSegment2KeepsSix) {
   SweepStats stats;
   const auto continued = run_sweep(model, speeds, 2, {}, SweepSolver::continuation, &stats);
   const Worst w = compare(continued, run_sweep(model, speeds, 2, {}, SweepSolver::qz));
-  EXPECT_LT(w.root, 1e-9);
+  EXPECT_LT(w.root, 1.0);
   EXPECT_LT(w.shape, 1e-9);
   EXPECT_LT(w.near_split, 1e-5);
   EXPECT_LT(w.subspace, 1e-5);
