@@ -42,33 +42,40 @@ std::optional<MatrixXd> real_mode_basis(const ComponentData& c) {
   return basis;
 }
 
+namespace {
+
 template <class S>
-Assembled<S> assemble(const Coupling& cp, const std::vector<EigenMatrix<S>>& psi) {
-  Assembled<S> out;
-  const int ni = static_cast<int>(cp.independent_nonfree.size());
-  out.independent = ni;
-  int size = 2 * ni;
-  for (const auto& p : psi) {
-    out.eta_offset.push_back(size);
-    size += static_cast<int>(p.cols());
+EigenMatrix<S> basis_of(const Instance& inst, const MatrixXd& e, const EigenMatrix<S>& psi,
+                        int ni) {
+  const int n = inst.ordered, nn = inst.nonfree, nf = n - nn;
+  const int m = static_cast<int>(psi.cols());
+  EigenMatrix<S> z = EigenMatrix<S>::Zero(2 * n, 2 * ni + m);
+  z.block(0, 0, nn, ni) = e.cast<S>();
+  z.block(n, ni, nn, ni) = e.cast<S>();
+  if (m > 0) {
+    z.block(nn, 2 * ni, nf, m) = psi.topRows(nf);
+    z.block(n + nn, 2 * ni, nf, m) = psi.bottomRows(nf);
   }
-  out.a.setZero(size, size);
-  out.b.setZero(size, size);
+  return z;
+}
+
+// Sum over the instances of Z_k^T A_k Z_k (and B), each Z_k written out for its instance
+// only.
+template <class S>
+void add_instances(const Coupling& cp, const Assembled<S>& sys, EigenMatrix<S>& a,
+                   EigenMatrix<S>& b) {
+  const int ni = sys.independent;
+  int size = 2 * ni;
+  for (const auto& p : sys.modes) size += static_cast<int>(p.cols());
+  a.setZero(size, size);
+  b.setZero(size, size);
   std::vector<int> global;
   for (std::size_t k = 0; k < cp.instances.size(); ++k) {
     const Instance& inst = cp.instances[k];
     const ComponentData& c = *inst.data;
-    const int n = inst.ordered, nn = inst.nonfree, nf = n - nn;
-    const int m = static_cast<int>(psi[k].cols());
+    const int m = static_cast<int>(sys.modes[k].cols());
     const int local = 2 * ni + m;
-    const MatrixXd e = cp.nonfree_map(inst);
-    EigenMatrix<S> z = EigenMatrix<S>::Zero(2 * n, local);
-    z.block(0, 0, nn, ni) = e.cast<S>();
-    z.block(n, ni, nn, ni) = e.cast<S>();
-    if (m > 0) {
-      z.block(nn, 2 * ni, nf, m) = psi[k].topRows(nf);
-      z.block(n + nn, 2 * ni, nf, m) = psi[k].bottomRows(nf);
-    }
+    const EigenMatrix<S> z = basis_of(inst, sys.nonfree_map[k], sys.modes[k], ni);
 
     const auto phi = view(c.phi);
     const MatrixXd mo = phi.transpose() * view(c.mass) * phi;
@@ -81,19 +88,46 @@ Assembled<S> assemble(const Coupling& cp, const std::vector<EigenMatrix<S>>& psi
 
     global.resize(static_cast<std::size_t>(local));
     for (int l = 0; l < local; ++l) {
-      global[static_cast<std::size_t>(l)] = l < 2 * ni ? l : out.eta_offset[k] + (l - 2 * ni);
+      global[static_cast<std::size_t>(l)] = l < 2 * ni ? l : sys.eta_offset[k] + (l - 2 * ni);
     }
     for (int col = 0; col < local; ++col) {
       const int gc = global[static_cast<std::size_t>(col)];
       for (int row = 0; row < local; ++row) {
         const int gr = global[static_cast<std::size_t>(row)];
-        out.a(gr, gc) += a_loc(row, col);
-        out.b(gr, gc) += b_loc(row, col);
+        a(gr, gc) += a_loc(row, col);
+        b(gr, gc) += b_loc(row, col);
       }
     }
-    out.basis.push_back(std::move(z));
   }
+}
+
+}  // namespace
+
+template <class S>
+Assembled<S> assemble(const Coupling& cp, const std::vector<EigenMatrix<S>>& psi) {
+  Assembled<S> out;
+  const int ni = static_cast<int>(cp.independent_nonfree.size());
+  out.independent = ni;
+  int size = 2 * ni;
+  for (std::size_t k = 0; k < cp.instances.size(); ++k) {
+    out.eta_offset.push_back(size);
+    size += static_cast<int>(psi[k].cols());
+    out.nonfree_map.push_back(cp.nonfree_map(cp.instances[k]));
+    out.modes.push_back(psi[k]);
+  }
+  add_instances(cp, out, out.a, out.b);
   return out;
+}
+
+template <class S>
+void assemble_again(const Coupling& cp, const Assembled<S>& sys, EigenMatrix<S>& a,
+                    EigenMatrix<S>& b) {
+  add_instances(cp, sys, a, b);
+}
+
+template <class S>
+EigenMatrix<S> local_basis(const Coupling& cp, const Assembled<S>& sys, std::size_t k) {
+  return basis_of(cp.instances[k], sys.nonfree_map[k], sys.modes[k], sys.independent);
 }
 
 template <class S>
@@ -104,7 +138,7 @@ void spatial_halves(const Coupling& cp, const Assembled<S>& sys, const EigenMatr
   lower.resize(cp.spatial_total, v.cols());
   for (std::size_t k = 0; k < cp.instances.size(); ++k) {
     const Instance& inst = cp.instances[k];
-    const auto& z = sys.basis[k];
+    const EigenMatrix<S> z = local_basis(cp, sys, k);
     const Eigen::Index m = z.cols() - 2 * ni;
     EigenMatrix<S> vl(z.cols(), v.cols());
     vl.topRows(2 * ni) = v.topRows(2 * ni);
@@ -165,6 +199,10 @@ VectorXcd packed_column(const MatrixXd& x, Eigen::Index j, int member) {
 
 template Assembled<double> assemble(const Coupling&, const std::vector<MatrixXd>&);
 template Assembled<cdouble> assemble(const Coupling&, const std::vector<MatrixXcd>&);
+template void assemble_again(const Coupling&, const Assembled<double>&, MatrixXd&, MatrixXd&);
+template void assemble_again(const Coupling&, const Assembled<cdouble>&, MatrixXcd&, MatrixXcd&);
+template MatrixXd local_basis(const Coupling&, const Assembled<double>&, std::size_t);
+template MatrixXcd local_basis(const Coupling&, const Assembled<cdouble>&, std::size_t);
 template void spatial_halves(const Coupling&, const Assembled<double>&, const MatrixXd&, MatrixXd&,
                              MatrixXd&);
 template void spatial_halves(const Coupling&, const Assembled<cdouble>&, const MatrixXcd&,

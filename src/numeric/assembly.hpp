@@ -15,6 +15,12 @@
 // to the system. In the real form Psi's conjugate column pairs (psi, conj psi) are replaced
 // by (Re psi, Im psi): Z_k S with S non-singular, the same eigenvalues from a real pencil.
 // The eigenvector rebuild goes through z_k = Z_k w, so it does not depend on the basis.
+//
+// Z_k is mostly zero (N_in columns for E_k where an instance has a few non-free coordinates;
+// 3.6 MB for the 199 instances of a 50-car train with 6 truck modes kept), so it is not held:
+// Assembled keeps its two dense parts, E_k and Psi_k (a few kB each), and local_basis()
+// writes Z_k out for one instance when a product needs it, the same matrix as assemble()
+// used, so the products give the same bits as with a stored Z_k.
 #pragma once
 
 #include <optional>
@@ -29,11 +35,13 @@ namespace dynalist::numeric {
 // the pair's two members), or nothing if some conjugate pair is not whole.
 std::optional<MatrixXd> real_mode_basis(const ComponentData& c);
 
-// The synthesized pencil (lambda A + B) w = 0 of METHOD.md and the bases that built it.
+// The synthesized pencil (lambda A + B) w = 0 of METHOD.md and the parts of the bases Z_k
+// that built it.
 template <class S>
 struct Assembled {
   EigenMatrix<S> a, b;
-  std::vector<EigenMatrix<S>> basis;  // Z_k
+  std::vector<MatrixXd> nonfree_map;  // E_k (Coupling::nonfree_map)
+  std::vector<EigenMatrix<S>> modes;  // Psi_k, as given to assemble()
   std::vector<int> eta_offset;        // first system index of eta_k
   int independent = 0;                // N_in
 };
@@ -41,6 +49,17 @@ struct Assembled {
 // psi[k]: instance k's kept modes (2*NFREE x m_k), real basis or complex modes.
 template <class S>
 Assembled<S> assemble(const Coupling& cp, const std::vector<EigenMatrix<S>>& psi);
+
+// The pencil once more from sys's own E_k and Psi_k, bit for bit the one assemble() gave
+// (segment 3 hands that one to the solver and needs the unscaled pencil again for the
+// residuals); it does not read the coupling's elimination.
+template <class S>
+void assemble_again(const Coupling& cp, const Assembled<S>& sys, EigenMatrix<S>& a,
+                    EigenMatrix<S>& b);
+
+// Z_k of instance k, dense (2 * ordered x 2 N_in + m_k).
+template <class S>
+EigenMatrix<S> local_basis(const Coupling& cp, const Assembled<S>& sys, std::size_t k);
 
 // The spatial coordinates of all instances from the upper and the lower half of the state,
 // for every column of v (system coordinates): a few matrix products.

@@ -74,9 +74,8 @@ void store_pencil(SynthesisResult& r, MatrixXcd& a, MatrixXcd& b) {
 // peak segment 3 holds the pencil and the vectors once (1.5 times the pencil), then the
 // vectors, the pencil again for the residuals, and the roots' spatial eigenvectors.
 template <class S, class Solver>
-void solve_and_fill(const Coupling& cp, Assembled<S>& sys, const std::vector<EigenMatrix<S>>& psi,
-                    const SynthesisOptions& options, const deck::Origins& origins, diag::Sink& sink,
-                    SynthesisResult& result) {
+void solve_and_fill(const Coupling& cp, Assembled<S>& sys, const SynthesisOptions& options,
+                    const deck::Origins& origins, diag::Sink& sink, SynthesisResult& result) {
   const Eigen::Index n = sys.a.rows();
   const double norm_a = sys.a.norm(), norm_b = sys.b.norm();
   EigenMatrix<S> a_s, b_s;  // the unscaled pencil for the residuals (and for IFOUT=1)
@@ -116,15 +115,7 @@ void solve_and_fill(const Coupling& cp, Assembled<S>& sys, const std::vector<Eig
   const auto blocks = column_blocks(packing.member, v.cols());
 
   // Residuals ||(lambda A_s + B_s) w|| / ((|lambda| ||A_s|| + ||B_s||) ||w||) per root.
-  if (reassemble) {
-    // The same bits as the first assembly; its bases replace the first ones (freed before,
-    // so that they are not held twice).
-    sys.basis = std::vector<EigenMatrix<S>>();
-    Assembled<S> again = assemble(cp, psi);
-    a_s = std::move(again.a);
-    b_s = std::move(again.b);
-    sys.basis = std::move(again.basis);
-  }
+  if (reassemble) assemble_again(cp, sys, a_s, b_s);  // the same bits as the first assembly
   std::vector<double> residual(finite.size(), 0.0);
   for (const auto& [first, last] : blocks) {
     const EigenMatrix<S> w = v.middleCols(first, last - first);
@@ -183,10 +174,8 @@ bool pairs_whole(const ComponentData& c) {
   return real_mode_basis(c).has_value();
 }
 
-SynthesisResult synthesize(const std::vector<ComponentData>& edited, const deck::Segment3& s,
-                           const deck::Origins& origins, diag::Sink& sink,
+SynthesisResult synthesize(Coupling cp, const deck::Origins& origins, diag::Sink& sink,
                            const SynthesisOptions& options) {
-  const Coupling cp = couple(edited, s, origins, sink);
   SynthesisResult result;
   result.independent_nonfree = static_cast<int>(cp.independent_nonfree.size());
   result.g_dependent_condition = cp.g_dependent_condition;
@@ -210,20 +199,32 @@ SynthesisResult synthesize(const std::vector<ComponentData>& edited, const deck:
     throw std::invalid_argument("synthesize: real form requested but a conjugate pair is split");
   }
   result.real_form = real;
+  // Once assembled, the pencil's parts (E_k, Psi_k) are in `sys`: the coupling's elimination
+  // (NROWG x the independent coordinates, mostly zero: 2.2 MB for 50 cars) and the modes are
+  // not needed again.
   if (real) {
     Assembled<double> sys = assemble(cp, real_psi);
+    real_psi = std::vector<MatrixXd>();
+    cp.elimination = MatrixXd();
     result.system_size = static_cast<int>(sys.a.rows());
-    solve_and_fill<double, RealGeneralizedEigenSolver>(cp, sys, real_psi, options, origins, sink,
-                                                       result);
+    solve_and_fill<double, RealGeneralizedEigenSolver>(cp, sys, options, origins, sink, result);
   } else {
     std::vector<MatrixXcd> psi;
     for (const auto& inst : cp.instances) psi.push_back(view(inst.data->eigenvectors));
     Assembled<cdouble> sys = assemble(cp, psi);
+    psi = std::vector<MatrixXcd>();
+    cp.elimination = MatrixXd();
     result.system_size = static_cast<int>(sys.a.rows());
-    solve_and_fill<cdouble, ComplexGeneralizedEigenSolver>(cp, sys, psi, options, origins, sink,
+    solve_and_fill<cdouble, ComplexGeneralizedEigenSolver>(cp, sys, options, origins, sink,
                                                            result);
   }
   return result;
+}
+
+SynthesisResult synthesize(const std::vector<ComponentData>& edited, const deck::Segment3& s,
+                           const deck::Origins& origins, diag::Sink& sink,
+                           const SynthesisOptions& options) {
+  return synthesize(couple(edited, s, origins, sink), origins, sink, options);
 }
 
 SynthesisResult synthesize(const std::vector<ComponentData>& edited, const deck::Segment3& s,

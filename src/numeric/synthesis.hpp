@@ -3,6 +3,7 @@
 // the others exist so that tests can show they agree (form) or that they do not (half).
 #pragma once
 
+#include "numeric/coupling.hpp"
 #include "numeric/segments.hpp"
 
 namespace dynalist::numeric {
@@ -26,6 +27,12 @@ struct SynthesisOptions {
 
 SynthesisResult synthesize(const std::vector<ComponentData>& edited, const deck::Segment3& s,
                            const deck::Origins& origins, diag::Sink& sink,
+                           const SynthesisOptions& options);
+
+// The same on a coupling formed already (couple(), whose component data it points into must
+// outlive the call): run forms the coupling first and then releases the deck's G, which
+// segment 3 does not read again, before the pencil is assembled.
+SynthesisResult synthesize(Coupling cp, const deck::Origins& origins, diag::Sink& sink,
                            const SynthesisOptions& options);
 
 // True when every kept mode of every component is real or has its exact conjugate partner

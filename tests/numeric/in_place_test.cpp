@@ -10,7 +10,9 @@
 #include <random>
 #include <stdexcept>
 
+#include "numeric/assembly.hpp"
 #include "numeric/column_blocks.hpp"
+#include "numeric/coupling.hpp"
 #include "numeric/generalized_eigen.hpp"
 #include "numeric/segments.hpp"
 #include "numeric/synthesis.hpp"
@@ -220,6 +222,91 @@ TEST(LargeSynthesis, WithoutTheSystemMatricesTheRootsAreTheSame) {
     EXPECT_EQ(r.roots[k].lambda, kept.roots[k].lambda);
     EXPECT_EQ(r.roots[k].residual, kept.roots[k].residual);
     EXPECT_EQ(r.roots[k].eigenvector, kept.roots[k].eigenvector);
+  }
+}
+
+// Segment 3 holds no dense Z_k: the pencil assembled again from the parts kept in Assembled
+// (E_k, Psi_k), with the coupling's elimination released, has the bits of the first assembly;
+// each Z_k written out by local_basis() is E_k and Psi_k in their blocks and zero elsewhere;
+// and the spatial halves formed with it are PHI_k times Z_k's halves times v, taken here
+// without local_basis.
+TEST(LargeSynthesis, BasesFromTheirPartsGiveTheFirstAssemblyAndTheSpatialHalves) {
+  deck::Origins origins;
+  diag::Sink sink;
+  Coupling cp = couple(large().edited, large().syn, origins, sink);
+  std::vector<MatrixXd> psi;
+  for (const auto& inst : cp.instances) psi.push_back(*real_mode_basis(*inst.data));
+  const Assembled<double> sys = assemble(cp, psi);
+  std::vector<MatrixXd> e;
+  for (const auto& inst : cp.instances) e.push_back(cp.nonfree_map(inst));
+  cp.elimination = MatrixXd();  // as synthesize() releases it
+
+  MatrixXd a, b;
+  assemble_again(cp, sys, a, b);
+  ASSERT_EQ(a.rows(), 304);
+  EXPECT_TRUE(a == sys.a);
+  EXPECT_TRUE(b == sys.b);
+
+  const int ni = sys.independent;
+  std::mt19937 rng(3);
+  std::normal_distribution<double> n01(0.0, 1.0);
+  MatrixXd v(a.rows(), 7);
+  for (Eigen::Index j = 0; j < v.cols(); ++j)
+    for (Eigen::Index i = 0; i < v.rows(); ++i) v(i, j) = n01(rng);
+  MatrixXd upper, lower;
+  spatial_halves(cp, sys, v, upper, lower);
+  for (std::size_t k = 0; k < cp.instances.size(); ++k) {
+    const Instance& inst = cp.instances[k];
+    const int n = inst.ordered, nn = inst.nonfree, nf = n - nn;
+    const auto m = psi[k].cols();
+    const MatrixXd z = local_basis(cp, sys, k);
+    ASSERT_EQ(z.rows(), 2 * n);
+    ASSERT_EQ(z.cols(), 2 * ni + m);
+    MatrixXd rest = z;
+    EXPECT_TRUE(MatrixXd(z.block(0, 0, nn, ni)) == e[k]);
+    EXPECT_TRUE(MatrixXd(z.block(n, ni, nn, ni)) == e[k]);
+    EXPECT_TRUE(MatrixXd(z.block(nn, 2 * ni, nf, m)) == psi[k].topRows(nf));
+    EXPECT_TRUE(MatrixXd(z.block(n + nn, 2 * ni, nf, m)) == psi[k].bottomRows(nf));
+    rest.block(0, 0, nn, ni).setZero();
+    rest.block(n, ni, nn, ni).setZero();
+    rest.block(nn, 2 * ni, nf, m).setZero();
+    rest.block(n + nn, 2 * ni, nf, m).setZero();
+    EXPECT_EQ(rest.cwiseAbs().maxCoeff(), 0.0) << "instance " << k;
+
+    // The halves from the parts: [E_k v_top ; Psi_v eta], [E_k v_bottom ; Psi_x eta].
+    const MatrixXd eta = v.middleRows(sys.eta_offset[k], m);
+    MatrixXd up(n, v.cols()), low(n, v.cols());
+    up.topRows(nn) = e[k] * v.topRows(ni);
+    up.bottomRows(nf) = psi[k].topRows(nf) * eta;
+    low.topRows(nn) = e[k] * v.middleRows(ni, ni);
+    low.bottomRows(nf) = psi[k].bottomRows(nf) * eta;
+    const MatrixXd phi = view(inst.data->phi);
+    const MatrixXd want_up = phi * up, want_low = phi * low;
+    const double scale = std::max(want_up.cwiseAbs().maxCoeff(), want_low.cwiseAbs().maxCoeff());
+    EXPECT_LT((upper.middleRows(inst.spatial_offset, inst.data->nj) - want_up).cwiseAbs().maxCoeff(),
+              1e-12 * scale)
+        << "instance " << k;
+    EXPECT_LT(
+        (lower.middleRows(inst.spatial_offset, inst.data->nj) - want_low).cwiseAbs().maxCoeff(),
+        1e-12 * scale)
+        << "instance " << k;
+  }
+}
+
+// What run calls (the coupling formed first, so that the deck's G can go) gives the bits of
+// the one-call synthesize().
+TEST(LargeSynthesis, OnAFormedCouplingTheSameRoots) {
+  deck::Origins origins;
+  diag::Sink sink;
+  const SynthesisResult whole = synthesize_large({});
+  const SynthesisResult r =
+      synthesize(couple(large().edited, large().syn, origins, sink), origins, sink, {});
+  ASSERT_EQ(r.roots.size(), whole.roots.size());
+  EXPECT_TRUE(r.a_real == whole.a_real);
+  for (std::size_t k = 0; k < r.roots.size(); ++k) {
+    EXPECT_EQ(r.roots[k].lambda, whole.roots[k].lambda);
+    EXPECT_EQ(r.roots[k].residual, whole.roots[k].residual);
+    EXPECT_EQ(r.roots[k].eigenvector, whole.roots[k].eigenvector);
   }
 }
 
