@@ -77,7 +77,7 @@ diag::Diagnostic time_limit_error(diag::SourceRef step, long long seconds) {
 class JobRunner {
  public:
   // `stream` is the listing file a streaming printer writes to (null for a collecting one).
-  JobRunner(const RunOptions& options, const LoadedJob& job, listing::Printer& printer,
+  JobRunner(const RunOptions& options, LoadedJob& job, listing::Printer& printer,
             std::ostream* stream, diag::Sink& sink)
       : options_(options),
         job_(job),
@@ -90,7 +90,7 @@ class JobRunner {
   }
 
   void run_all() {
-    for (const auto& step : job_.run.steps) {
+    for (auto& step : job_.run.steps) {
       check_time(step);
       current_card_ = step.where.card;
       current_where_ = step.where;
@@ -214,7 +214,9 @@ class JobRunner {
     publish_time_limit_fallback();
   }
 
-  void segment3(const deck::Step& step, const deck::Segment3& s) {
+  // The step's G is released once the coupling is formed from it (printed before; nothing
+  // after reads it): a 50-car train's G is 3.5 MB, a third of the pencil with 6 truck modes.
+  void segment3(const deck::Step& step, deck::Segment3& s) {
     auto file = tapes_.edited_file();
     if (!file) {
       sink_.error(step.where,
@@ -224,7 +226,9 @@ class JobRunner {
     listing::print_synthesis_input(p_, s);
     numeric::SynthesisOptions options;
     options.keep_system_matrices = s.ifout != 0;  // only IFOUT=1 prints A_s and B_s
-    auto result = numeric::synthesize(file->components, s, step.origins, sink_, options);
+    numeric::Coupling coupling = numeric::couple(file->components, s, step.origins, sink_);
+    s.g = deck::Matrix();
+    auto result = numeric::synthesize(std::move(coupling), step.origins, sink_, options);
     listing::print_segment3_summary(p_, result);
     if (s.ifout != 0) listing::print_synthesis_intermediate(p_, result);
     listing::print_results(p_, result);
@@ -232,7 +236,7 @@ class JobRunner {
   }
 
   const RunOptions& options_;
-  const LoadedJob& job_;
+  LoadedJob& job_;
   listing::Printer& p_;
   std::ostream* stream_;
   diag::Sink& sink_;
