@@ -1,6 +1,8 @@
 // Segment 3's assembly for pencils that differ in a few components: see assembly_plan.hpp.
 #include "numeric/assembly_plan.hpp"
 
+#include <tuple>
+
 #include "numeric/assembly.hpp"
 #include "numeric/gemm.hpp"
 #include "numeric/state_form.hpp"
@@ -56,20 +58,30 @@ bool AssemblyPlan::read(Part& p) {
     p.z.block(nn, 2 * ni, nf, m) = p.psi.topRows(nf);
     p.z.block(n + nn, 2 * ni, nf, m) = p.psi.bottomRows(nf);
   }
+  // PHI^T M PHI and the others, each formed again only when its matrix or PHI changed (a
+  // speed changes the truck's damping alone).
   const auto phi = view(c.phi);
-  const MatrixXd mo = phi.transpose() * view(c.mass) * phi;
-  const MatrixXd co = phi.transpose() * view(c.damping) * phi;
-  const MatrixXd ko = phi.transpose() * view(c.stiffness) * phi;
-  build_state_form(mo, co, ko, p.ak, p.bk);
+  const bool same_phi = p.phi.rows() == phi.rows() && p.phi.cols() == phi.cols() && p.phi == phi;
+  if (!same_phi) p.phi = phi;
+  for (auto [in, kept, out] : {std::tuple{&c.mass, &p.mass, &p.mo}, std::tuple{&c.damping, &p.damping, &p.co},
+                               std::tuple{&c.stiffness, &p.stiffness, &p.ko}}) {
+    const auto given = view(*in);
+    if (same_phi && kept->rows() == given.rows() && kept->cols() == given.cols() &&
+        *kept == given) {
+      continue;
+    }
+    *kept = given;
+    *out = p.phi.transpose() * *kept * p.phi;
+  }
+  build_state_form(p.mo, p.co, p.ko, p.ak, p.bk);
   multiply_into(p.ak, p.z, p.tmp);
   multiply_transposed_into(p.z, p.tmp, p.a_local);
   multiply_into(p.bk, p.z, p.tmp);
   multiply_transposed_into(p.z, p.tmp, p.b_local);
 
   // Phi times each half of Z_k: the instance's rows of U and L.
-  const MatrixXd phi_dense = phi;
-  const MatrixXd up = phi_dense * p.z.topRows(n);
-  const MatrixXd low = phi_dense * p.z.bottomRows(n);
+  const MatrixXd up = p.phi * p.z.topRows(n);
+  const MatrixXd low = p.phi * p.z.bottomRows(n);
   for (int l = 0; l < local; ++l) {
     const int g = p.global[static_cast<std::size_t>(l)];
     upper_.col(g).segment(p.spatial_offset, c.nj) = up.col(l);

@@ -407,6 +407,12 @@ bool PencilContinuation::diagonalise_real_cluster(const std::vector<Eigen::Index
 // (the coefficients of the last columns in the previous subspace), W_prev,C by R^-1. W is
 // (A X)^-1, so R = W_prev,C A X_last,C, with this pencil's A: any R near the true one does.
 void PencilContinuation::align_previous_clusters(const MatrixXd& a) {
+  bool any = false;
+  for (const auto& members : clusters_) any = any || members.size() >= 2;
+  if (!any) return;
+  // All coefficients at once, W_prev A X_last, in two products; each cluster reads its block.
+  multiply_into(a, x_, p_);
+  multiply_into(w_previous_, p_, tmp_);
   for (const auto& members : clusters_) {
     if (members.size() < 2) continue;
     std::vector<Eigen::Index> cols;
@@ -415,11 +421,11 @@ void PencilContinuation::align_previous_clusters(const MatrixXd& a) {
       if (member_[static_cast<std::size_t>(s)] != 0) cols.push_back(s + 1);
     }
     const auto k = static_cast<Eigen::Index>(cols.size());
-    MatrixXd ax(a.rows(), k);
-    for (Eigen::Index j = 0; j < k; ++j) ax.col(j).noalias() = a * x_.col(cols[static_cast<std::size_t>(j)]);
     MatrixXd r(k, k);
-    for (Eigen::Index i = 0; i < k; ++i) {
-      r.row(i).noalias() = w_previous_.row(cols[static_cast<std::size_t>(i)]) * ax;
+    for (Eigen::Index j = 0; j < k; ++j) {
+      for (Eigen::Index i = 0; i < k; ++i) {
+        r(i, j) = tmp_(cols[static_cast<std::size_t>(i)], cols[static_cast<std::size_t>(j)]);
+      }
     }
     // Pairs mix as complex numbers do (2 x 2 blocks p I + q J): a general real R would add
     // the very coupling between a pair and its partner's conjugate that Newton then has to
