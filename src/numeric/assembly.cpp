@@ -1,6 +1,7 @@
 // Segment 3's assembly and eigenvector rebuild: see assembly.hpp.
 #include "numeric/assembly.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "numeric/gemm.hpp"
@@ -170,10 +171,18 @@ VectorXcd rebuild(const VectorXcd& upper, const VectorXcd& lower, cdouble lambda
 }
 
 // Normalised on the component of largest modulus (the first such), set to exactly 1.
+// The modulus (hypot) is taken only of components whose squared modulus is within 1e-12 of
+// the largest: the first largest modulus is among them (both are accurate to a few ulps), so
+// the choice is the one a hypot of every component makes, at a fraction of the cost (the sweep
+// normalises every mode at every speed). Squares that underflow or overflow take every hypot.
 std::vector<cdouble> normalised(const VectorXcd& u, int& dominant) {
+  double largest = 0.0;
+  for (Eigen::Index i = 0; i < u.size(); ++i) largest = std::max(largest, std::norm(u(i)));
+  const bool squares_exact = largest > 1e-290 && largest < 1e290;
   Eigen::Index at = 0;
   double best = -1.0;
   for (Eigen::Index i = 0; i < u.size(); ++i) {
+    if (squares_exact && !(std::norm(u(i)) >= largest * (1.0 - 1e-12))) continue;
     if (std::abs(u(i)) > best) best = std::abs(u(i)), at = i;
   }
   std::vector<cdouble> out(u.data(), u.data() + u.size());
