@@ -55,6 +55,27 @@ VectorXcd unpack_in_block(const M& x, Eigen::Index j, Eigen::Index first, const 
   }
 }
 
+// x = m * v[:, first..last). Real: dgemm reads the block in v's own storage (the same call as
+// on a copy of it, whose leading dimension is v's too: OpenBLAS packs its operands, so the
+// bits are the same), one n x 128 block less at segment 3's peak. Complex: a copy.
+void block_product(const MatrixXd& m, const MatrixXd& v, Eigen::Index first, Eigen::Index last,
+                   MatrixXd& x) {
+  const auto cols = last - first;
+  x.resize(m.rows(), cols);
+  if (x.size() == 0) return;
+  if (m.cols() == 0) {
+    x.setZero();
+    return;
+  }
+  dgemm('N', 'N', static_cast<int>(m.rows()), static_cast<int>(cols), static_cast<int>(m.cols()),
+        1.0, m.data(), static_cast<int>(m.rows()), v.data() + first * v.rows(),
+        static_cast<int>(v.rows()), 0.0, x.data(), static_cast<int>(x.rows()));
+}
+void block_product(const MatrixXcd& m, const MatrixXcd& v, Eigen::Index first, Eigen::Index last,
+                   MatrixXcd& x) {
+  x = product(m, MatrixXcd(v.middleCols(first, last - first)));
+}
+
 void store_pencil(SynthesisResult& r, MatrixXd& a, MatrixXd& b) {
   r.a_real = to_dense(a);
   a = MatrixXd();
@@ -117,9 +138,10 @@ void solve_and_fill(const Coupling& cp, Assembled<S>& sys, const SynthesisOption
   // Residuals ||(lambda A_s + B_s) w|| / ((|lambda| ||A_s|| + ||B_s||) ||w||) per root.
   if (reassemble) assemble_again(cp, sys, a_s, b_s);  // the same bits as the first assembly
   std::vector<double> residual(finite.size(), 0.0);
+  EigenMatrix<S> aw, bw;
   for (const auto& [first, last] : blocks) {
-    const EigenMatrix<S> w = v.middleCols(first, last - first);
-    const EigenMatrix<S> aw = product(a_s, w), bw = product(b_s, w);
+    block_product(a_s, v, first, last, aw);
+    block_product(b_s, v, first, last, bw);
     for (Eigen::Index col = first; col < last; ++col) {
       const int f = finite_of_column[static_cast<std::size_t>(col)];
       if (f < 0) continue;
@@ -128,7 +150,7 @@ void solve_and_fill(const Coupling& cp, Assembled<S>& sys, const SynthesisOption
                           unpack_in_block(bw, col, first, packing))
                              .norm();
       const double denom =
-          (std::abs(lambda) * norm_a + norm_b) * unpack_in_block(w, col, first, packing).norm();
+          (std::abs(lambda) * norm_a + norm_b) * unpack_in_block(v, col, 0, packing).norm();
       residual[static_cast<std::size_t>(f)] = denom > 0.0 ? res / denom : res;
     }
   }
