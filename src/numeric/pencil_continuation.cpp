@@ -441,8 +441,28 @@ void PencilContinuation::align_previous_clusters(const MatrixXd& a) {
         }
       }
     }
-    Eigen::PartialPivLU<MatrixXd> lu(r);
-    const MatrixXd ri = lu.inverse();
+    MatrixXd ri;
+    if (k == 4 && member_[static_cast<std::size_t>(members[0])] != 0) {
+      // Two pairs (the common cluster): R is a complex 2 x 2 in real form; its inverse in
+      // closed form.
+      const cdouble r00(r(0, 0), r(0, 1)), r01(r(0, 2), r(0, 3)), r10(r(2, 0), r(2, 1)),
+          r11(r(2, 2), r(2, 3));
+      const cdouble det = r00 * r11 - r01 * r10;
+      if (!(std::norm(det) > 0.0)) continue;
+      const cdouble inv[2][2] = {{quotient(r11, det), quotient(-r01, det)},
+                                 {quotient(-r10, det), quotient(r00, det)}};
+      ri.resize(4, 4);
+      for (int i = 0; i < 2; ++i) {
+        for (int j = 0; j < 2; ++j) {
+          ri(2 * i, 2 * j) = ri(2 * i + 1, 2 * j + 1) = inv[i][j].real();
+          ri(2 * i, 2 * j + 1) = inv[i][j].imag();
+          ri(2 * i + 1, 2 * j) = -inv[i][j].imag();
+        }
+      }
+    } else {
+      Eigen::PartialPivLU<MatrixXd> lu(r);
+      ri = lu.inverse();
+    }
     if (!ri.allFinite()) continue;
     transform_columns(x_previous_, cols, r);
     transform_rows(w_previous_, cols, ri);
