@@ -4,6 +4,10 @@
 #include <cstddef>
 #include <stdexcept>
 
+#if defined(__x86_64__)
+#include <immintrin.h>
+#endif
+
 extern "C" {
 void dgemm_(const char* ta, const char* tb, const int* m, const int* n, const int* k,
             const double* alpha, const double* a, const int* lda, const double* b, const int* ldb,
@@ -24,6 +28,94 @@ template <class M>
 void check(const M& a, const M& b) {
   if (a.cols() != b.rows()) throw std::invalid_argument("product: inner dimensions differ");
 }
+
+// Small products by a kernel of our own. OpenBLAS serialises concurrent calls from threads
+// of ours (measured here: 200,000 28 x 28 products took as long on two threads as on one),
+// and the sweep makes a dozen such products per speed on each of its threads. The kernel is
+// a plain column-by-column one, four rows to an AVX2 register with FMA, about as fast as
+// OpenBLAS's for these sizes on one thread; it sums in another order than BLAS (to rounding
+// the same: tests/numeric/gemm_test.cpp). Used where no printed digit depends on the order:
+// multiply_into (the sweep's continuation and assembly plan), never product() or dgemm().
+constexpr int small_limit = 64;
+
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+// C(i0 : i0 + 4R, j0 : j0 + NC) with R registers of four rows (the last one masked to the
+// rows that exist) and NC columns: R x NC independent sums, enough to keep the FMA units
+// busy, and each load of A used NC times.
+template <int R, int NC>
+__attribute__((target("avx2,fma"))) inline void block(int m, int k, double alpha,
+                                                      const double* a, const double* b,
+                                                      double beta, double* c, int i0, int j0,
+                                                      __m256i last) {
+  __m256d s[R][NC];
+  for (int r = 0; r < R; ++r) {
+    for (int q = 0; q < NC; ++q) s[r][q] = _mm256_setzero_pd();
+  }
+  for (int l = 0; l < k; ++l) {
+    const double* al = a + static_cast<std::ptrdiff_t>(l) * m + i0;
+    __m256d x[NC];
+    for (int q = 0; q < NC; ++q) x[q] = _mm256_set1_pd(b[static_cast<std::ptrdiff_t>(j0 + q) * k + l]);
+    for (int r = 0; r < R; ++r) {
+      const __m256d v = r == R - 1 ? _mm256_maskload_pd(al + 4 * r, last) : _mm256_loadu_pd(al + 4 * r);
+      for (int q = 0; q < NC; ++q) s[r][q] = _mm256_fmadd_pd(v, x[q], s[r][q]);
+    }
+  }
+  const __m256d va = _mm256_set1_pd(alpha), vb = _mm256_set1_pd(beta);
+  for (int q = 0; q < NC; ++q) {
+    double* cq = c + static_cast<std::ptrdiff_t>(j0 + q) * m + i0;
+    for (int r = 0; r < R; ++r) {
+      __m256d v = _mm256_mul_pd(va, s[r][q]);
+      if (r == R - 1) {
+        if (beta != 0.0) v = _mm256_fmadd_pd(vb, _mm256_maskload_pd(cq + 4 * r, last), v);
+        _mm256_maskstore_pd(cq + 4 * r, last, v);
+      } else {
+        if (beta != 0.0) v = _mm256_fmadd_pd(vb, _mm256_loadu_pd(cq + 4 * r), v);
+        _mm256_storeu_pd(cq + 4 * r, v);
+      }
+    }
+  }
+}
+
+// Three columns at a time: at most 4 x 3 sums and 3 broadcasts, within the 16 registers
+// (wider blocks spill: measured slower).
+template <int R>
+__attribute__((target("avx2,fma"))) void columns(int m, int n, int k, double alpha,
+                                                 const double* a, const double* b, double beta,
+                                                 double* c, int i0, __m256i last) {
+  int j = 0;
+  for (; j + 3 <= n; j += 3) block<R, 3>(m, k, alpha, a, b, beta, c, i0, j, last);
+  for (; j < n; ++j) block<R, 1>(m, k, alpha, a, b, beta, c, i0, j, last);
+}
+
+__attribute__((target("avx2,fma"))) void small_kernel(int m, int n, int k, double alpha,
+                                                      const double* a, const double* b,
+                                                      double beta, double* c) {
+  const __m256i all = _mm256_set1_epi64x(-1);
+  int i0 = 0;
+  for (; m - i0 > 16; i0 += 16) columns<4>(m, n, k, alpha, a, b, beta, c, i0, all);
+  const int rows = m - i0;  // 1..16: ceil(rows / 4) registers, the last one masked
+  const int tail = rows % 4 == 0 ? 4 : rows % 4;
+  const __m256i last = _mm256_setr_epi64x(-1, tail > 1 ? -1 : 0, tail > 2 ? -1 : 0, tail > 3 ? -1 : 0);
+  switch ((rows + 3) / 4) {
+    case 1: columns<1>(m, n, k, alpha, a, b, beta, c, i0, last); break;
+    case 2: columns<2>(m, n, k, alpha, a, b, beta, c, i0, last); break;
+    case 3: columns<3>(m, n, k, alpha, a, b, beta, c, i0, last); break;
+    default: columns<4>(m, n, k, alpha, a, b, beta, c, i0, last); break;
+  }
+}
+
+bool small_product(int m, int n, int k, double alpha, const double* a, const double* b,
+                   double beta, double* c) {
+  static const bool avx2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+  if (!avx2 || m > small_limit || n > small_limit || k > small_limit) return false;
+  small_kernel(m, n, k, alpha, a, b, beta, c);
+  return true;
+}
+#else
+bool small_product(int, int, int, double, const double*, const double*, double, double*) {
+  return false;
+}
+#endif
 
 }  // namespace
 
@@ -52,6 +144,7 @@ void multiply_into(const MatrixXd& a, const MatrixXd& b, MatrixXd& c, double alp
   }
   const int m = static_cast<int>(a.rows()), n = static_cast<int>(b.cols()),
             k = static_cast<int>(a.cols());
+  if (small_product(m, n, k, alpha, a.data(), b.data(), beta, c.data())) return;
   dgemm_("N", "N", &m, &n, &k, &alpha, a.data(), &m, b.data(), &k, &beta, c.data(), &m, 1, 1);
 }
 

@@ -1,0 +1,79 @@
+// multiply_into (its own small kernel up to 64, BLAS beyond) and multiply_transposed_into
+// against Eigen's products: every shape from 1 to 37 and a few beyond the kernel's limit,
+// alpha and beta cases, and beta = 0 not reading C (as BLAS does not).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include "numeric/gemm.hpp"
+
+namespace dynalist::numeric {
+namespace {
+
+MatrixXd random_matrix(std::mt19937& rng, Eigen::Index r, Eigen::Index c) {
+  std::normal_distribution<double> g;
+  return MatrixXd::NullaryExpr(r, c, [&] { return g(rng); });
+}
+
+void expect_close(const MatrixXd& got, const MatrixXd& want, const char* what, int m, int n,
+                  int k) {
+  ASSERT_EQ(got.rows(), want.rows());
+  ASSERT_EQ(got.cols(), want.cols());
+  const double scale = std::max(1.0, want.cwiseAbs().maxCoeff());
+  EXPECT_LE((got - want).cwiseAbs().maxCoeff(), 1e-14 * scale * k)
+      << what << " m=" << m << " n=" << n << " k=" << k;
+}
+
+TEST(Gemm, MultiplyIntoEveryShape) {
+  std::mt19937 rng(5);
+  std::vector<int> sizes;
+  for (int s = 1; s <= 37; ++s) sizes.push_back(s);
+  for (int s : {63, 64, 65, 100}) sizes.push_back(s);
+  for (int m : sizes) {
+    for (int n : {1, 3, 4, 12, 28, 33, 64, 65}) {
+      for (int k : {1, 2, 5, 12, 16, 28, 64, 70}) {
+        const MatrixXd a = random_matrix(rng, m, k), b = random_matrix(rng, k, n);
+        MatrixXd c = random_matrix(rng, m, n);
+        const MatrixXd c0 = c;
+        multiply_into(a, b, c);
+        expect_close(c, a * b, "C = AB", m, n, k);
+        c = c0;
+        multiply_into(a, b, c, -0.5, 2.0);
+        expect_close(c, -0.5 * a * b + 2.0 * c0, "C = -AB/2 + 2C", m, n, k);
+      }
+    }
+  }
+}
+
+TEST(Gemm, BetaZeroDoesNotReadC) {
+  std::mt19937 rng(6);
+  for (int m : {3, 8, 28, 70}) {
+    const MatrixXd a = random_matrix(rng, m, m), b = random_matrix(rng, m, m);
+    MatrixXd c = MatrixXd::Constant(m, m, std::numeric_limits<double>::quiet_NaN());
+    multiply_into(a, b, c);
+    EXPECT_TRUE(c.allFinite()) << m;
+    expect_close(c, a * b, "C = AB over NaN", m, m, m);
+  }
+}
+
+TEST(Gemm, TransposedAndStrided) {
+  std::mt19937 rng(7);
+  for (int m : {1, 5, 12, 28}) {
+    for (int k : {1, 7, 16}) {
+      const MatrixXd a = random_matrix(rng, k, m), b = random_matrix(rng, k, 9);
+      MatrixXd c;
+      multiply_transposed_into(a, b, c);
+      expect_close(c, a.transpose() * b, "C = A^T B", m, 9, k);
+    }
+  }
+  // dgemm on blocks: rows 3..7 of a 10 x 6 matrix times a 5 x 5.
+  const MatrixXd x = random_matrix(rng, 10, 6), s = random_matrix(rng, 5, 5);
+  MatrixXd out(5, 6);
+  dgemm('N', 'N', 5, 6, 5, 1.0, s.data(), 5, x.data() + 3, 10, 0.0, out.data(), 5);
+  expect_close(out, s * x.middleRows(3, 5), "S X(3:8, :)", 5, 6, 5);
+}
+
+}  // namespace
+}  // namespace dynalist::numeric
