@@ -110,7 +110,8 @@ std::optional<std::vector<ModeSample>> ContinuedSolver::State::solve(double spee
       const MatrixXd& basis = plan->modes(k);
       const Eigen::Index m = basis.cols();
       if (m == 0) continue;
-      if (held == plan->instances() || !same(plan->modes(held), basis) || !same(psi[held], psi[k])) {
+      if (held == plan->instances() || !same(plan->modes(held), basis) ||
+          !same(psi[held], psi[k])) {
         // Square when every mode is kept (an LU does); a least-squares fit otherwise.
         carry = basis.rows() == m ? MatrixXd(basis.partialPivLu().solve(psi[k]))
                                   : MatrixXd(basis.colPivHouseholderQr().solve(psi[k]));

@@ -26,7 +26,8 @@ AssemblyPlan::AssemblyPlan(const Coupling& cp)
     const int local = 2 * independent_ + p.modes;
     p.global.resize(static_cast<std::size_t>(local));
     for (int l = 0; l < local; ++l) {
-      p.global[static_cast<std::size_t>(l)] = l < 2 * independent_ ? l : p.eta_offset + (l - 2 * independent_);
+      p.global[static_cast<std::size_t>(l)] =
+          l < 2 * independent_ ? l : p.eta_offset + (l - 2 * independent_);
     }
     parts_.push_back(std::move(p));
   }
@@ -63,8 +64,9 @@ bool AssemblyPlan::read(Part& p) {
   const auto phi = view(c.phi);
   const bool same_phi = p.phi.rows() == phi.rows() && p.phi.cols() == phi.cols() && p.phi == phi;
   if (!same_phi) p.phi = phi;
-  for (auto [in, kept, out] : {std::tuple{&c.mass, &p.mass, &p.mo}, std::tuple{&c.damping, &p.damping, &p.co},
-                               std::tuple{&c.stiffness, &p.stiffness, &p.ko}}) {
+  for (auto [in, kept, out] :
+       {std::tuple{&c.mass, &p.mass, &p.mo}, std::tuple{&c.damping, &p.damping, &p.co},
+        std::tuple{&c.stiffness, &p.stiffness, &p.ko}}) {
     const auto given = view(*in);
     if (same_phi && kept->rows() == given.rows() && kept->cols() == given.cols() &&
         *kept == given) {

@@ -50,7 +50,7 @@ class AssemblyPlan {
     int eta_offset = 0, n = 0, nonfree = 0, modes = 0, spatial_offset = 0;
     MatrixXd e, psi, z, ak, bk, a_local, b_local, tmp;
     MatrixXd phi, mass, damping, stiffness, mo, co, ko;  // the inputs last read, PHI^T X PHI
-    std::vector<int> global;  // local coordinate -> system coordinate
+    std::vector<int> global;                             // local coordinate -> system coordinate
   };
   bool read(Part& p);
 

@@ -43,10 +43,9 @@ constexpr int small_limit = 64;
 // rows that exist) and NC columns: R x NC independent sums, enough to keep the FMA units
 // busy, and each load of A used NC times.
 template <int R, int NC>
-__attribute__((target("avx2,fma"))) inline void block(int m, int k, double alpha,
-                                                      const double* a, const double* b,
-                                                      double beta, double* c, int i0, int j0,
-                                                      __m256i last) {
+__attribute__((target("avx2,fma"))) inline void block(int m, int k, double alpha, const double* a,
+                                                      const double* b, double beta, double* c,
+                                                      int i0, int j0, __m256i last) {
   __m256d s[R][NC];
   for (int r = 0; r < R; ++r) {
     for (int q = 0; q < NC; ++q) s[r][q] = _mm256_setzero_pd();
@@ -54,9 +53,11 @@ __attribute__((target("avx2,fma"))) inline void block(int m, int k, double alpha
   for (int l = 0; l < k; ++l) {
     const double* al = a + static_cast<std::ptrdiff_t>(l) * m + i0;
     __m256d x[NC];
-    for (int q = 0; q < NC; ++q) x[q] = _mm256_set1_pd(b[static_cast<std::ptrdiff_t>(j0 + q) * k + l]);
+    for (int q = 0; q < NC; ++q)
+      x[q] = _mm256_set1_pd(b[static_cast<std::ptrdiff_t>(j0 + q) * k + l]);
     for (int r = 0; r < R; ++r) {
-      const __m256d v = r == R - 1 ? _mm256_maskload_pd(al + 4 * r, last) : _mm256_loadu_pd(al + 4 * r);
+      const __m256d v =
+          r == R - 1 ? _mm256_maskload_pd(al + 4 * r, last) : _mm256_loadu_pd(al + 4 * r);
       for (int q = 0; q < NC; ++q) s[r][q] = _mm256_fmadd_pd(v, x[q], s[r][q]);
     }
   }
@@ -79,33 +80,42 @@ __attribute__((target("avx2,fma"))) inline void block(int m, int k, double alpha
 // Three columns at a time: at most 4 x 3 sums and 3 broadcasts, within the 16 registers
 // (wider blocks spill: measured slower).
 template <int R>
-__attribute__((target("avx2,fma"))) void columns(int m, int n, int k, double alpha,
-                                                 const double* a, const double* b, double beta,
-                                                 double* c, int i0, __m256i last) {
+__attribute__((target("avx2,fma"))) void columns(int m, int n, int k, double alpha, const double* a,
+                                                 const double* b, double beta, double* c, int i0,
+                                                 __m256i last) {
   int j = 0;
   for (; j + 3 <= n; j += 3) block<R, 3>(m, k, alpha, a, b, beta, c, i0, j, last);
   for (; j < n; ++j) block<R, 1>(m, k, alpha, a, b, beta, c, i0, j, last);
 }
 
 __attribute__((target("avx2,fma"))) void small_kernel(int m, int n, int k, double alpha,
-                                                      const double* a, const double* b,
-                                                      double beta, double* c) {
+                                                      const double* a, const double* b, double beta,
+                                                      double* c) {
   const __m256i all = _mm256_set1_epi64x(-1);
   int i0 = 0;
   for (; m - i0 > 16; i0 += 16) columns<4>(m, n, k, alpha, a, b, beta, c, i0, all);
   const int rows = m - i0;  // 1..16: ceil(rows / 4) registers, the last one masked
   const int tail = rows % 4 == 0 ? 4 : rows % 4;
-  const __m256i last = _mm256_setr_epi64x(-1, tail > 1 ? -1 : 0, tail > 2 ? -1 : 0, tail > 3 ? -1 : 0);
+  const __m256i last =
+      _mm256_setr_epi64x(-1, tail > 1 ? -1 : 0, tail > 2 ? -1 : 0, tail > 3 ? -1 : 0);
   switch ((rows + 3) / 4) {
-    case 1: columns<1>(m, n, k, alpha, a, b, beta, c, i0, last); break;
-    case 2: columns<2>(m, n, k, alpha, a, b, beta, c, i0, last); break;
-    case 3: columns<3>(m, n, k, alpha, a, b, beta, c, i0, last); break;
-    default: columns<4>(m, n, k, alpha, a, b, beta, c, i0, last); break;
+    case 1:
+      columns<1>(m, n, k, alpha, a, b, beta, c, i0, last);
+      break;
+    case 2:
+      columns<2>(m, n, k, alpha, a, b, beta, c, i0, last);
+      break;
+    case 3:
+      columns<3>(m, n, k, alpha, a, b, beta, c, i0, last);
+      break;
+    default:
+      columns<4>(m, n, k, alpha, a, b, beta, c, i0, last);
+      break;
   }
 }
 
-bool small_product(int m, int n, int k, double alpha, const double* a, const double* b,
-                   double beta, double* c) {
+bool small_product(int m, int n, int k, double alpha, const double* a, const double* b, double beta,
+                   double* c) {
   static const bool avx2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
   if (!avx2 || m > small_limit || n > small_limit || k > small_limit) return false;
   small_kernel(m, n, k, alpha, a, b, beta, c);
@@ -135,13 +145,25 @@ void use_single_threaded_blas() {
   if (openblas_set_num_threads != nullptr) openblas_set_num_threads(1);
 }
 
+namespace {
+
+// c sized rows x cols (its storage kept when it is already); false when there is nothing to
+// multiply, c then being beta c.
+bool prepare_output(MatrixXd& c, Eigen::Index rows, Eigen::Index cols, Eigen::Index inner,
+                    double beta) {
+  if (c.rows() != rows || c.cols() != cols) c.setZero(rows, cols);
+  if (c.size() == 0 || inner == 0) {
+    c *= beta;
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
+
 void multiply_into(const MatrixXd& a, const MatrixXd& b, MatrixXd& c, double alpha, double beta) {
   check(a, b);
-  if (c.rows() != a.rows() || c.cols() != b.cols()) c.setZero(a.rows(), b.cols());
-  if (c.size() == 0 || a.cols() == 0) {
-    c *= beta;
-    return;
-  }
+  if (!prepare_output(c, a.rows(), b.cols(), a.cols(), beta)) return;
   const int m = static_cast<int>(a.rows()), n = static_cast<int>(b.cols()),
             k = static_cast<int>(a.cols());
   if (small_product(m, n, k, alpha, a.data(), b.data(), beta, c.data())) return;
@@ -157,11 +179,7 @@ void dgemm(char op_a, char op_b, int m, int n, int k, double alpha, const double
 void multiply_transposed_into(const MatrixXd& a, const MatrixXd& b, MatrixXd& c, double alpha,
                               double beta) {
   if (a.rows() != b.rows()) throw std::invalid_argument("product: inner dimensions differ");
-  if (c.rows() != a.cols() || c.cols() != b.cols()) c.setZero(a.cols(), b.cols());
-  if (c.size() == 0 || a.rows() == 0) {
-    c *= beta;
-    return;
-  }
+  if (!prepare_output(c, a.cols(), b.cols(), a.rows(), beta)) return;
   const int m = static_cast<int>(a.cols()), n = static_cast<int>(b.cols()),
             k = static_cast<int>(a.rows());
   dgemm_("T", "N", &m, &n, &k, &alpha, a.data(), &k, b.data(), &k, &beta, c.data(), &m, 1, 1);

@@ -139,8 +139,8 @@ void PencilContinuation::change_coordinates(Eigen::Index first, const MatrixXd& 
   const int mi = static_cast<int>(m), n = static_cast<int>(x_.cols());
   auto apply = [&](MatrixXd& x, MatrixXd& w) {
     tmp_.resize(m, n);  // S X(first.., :)
-    dgemm('N', 'N', mi, n, mi, 1.0, s.data(), mi, x.data() + first, static_cast<int>(x.rows()),
-          0.0, tmp_.data(), mi);
+    dgemm('N', 'N', mi, n, mi, 1.0, s.data(), mi, x.data() + first, static_cast<int>(x.rows()), 0.0,
+          tmp_.data(), mi);
     x.middleRows(first, m) = tmp_;
     tmp_.resize(n, m);  // W(:, first..) S^T
     dgemm('N', 'T', n, mi, mi, 1.0, w.col(first).data(), static_cast<int>(w.rows()), s.data(), mi,

@@ -84,8 +84,9 @@ std::vector<int> print_order(const std::vector<cdouble>& roots) {
   std::size_t start = 0;
   while (start < n) {
     std::size_t end = start + 1;
-    while (end < n && mod[static_cast<std::size_t>(p[end - 1])] - mod[static_cast<std::size_t>(p[end])] <=
-                          close * mod[static_cast<std::size_t>(p[end - 1])]) {
+    while (end < n &&
+           mod[static_cast<std::size_t>(p[end - 1])] - mod[static_cast<std::size_t>(p[end])] <=
+               close * mod[static_cast<std::size_t>(p[end - 1])]) {
       ++end;
     }
     if (end - start > 1) {

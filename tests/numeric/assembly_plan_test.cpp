@@ -1,12 +1,13 @@
 // AssemblyPlan against segment 3's own assembly: the same pencil and the same spatial halves
 // (to rounding: BLAS sums in another order), before and after a component changes, and the
 // refusal of a split pair.
+#include "numeric/assembly_plan.hpp"
+
 #include <gtest/gtest.h>
 
 #include <random>
 
 #include "numeric/assembly.hpp"
-#include "numeric/assembly_plan.hpp"
 #include "numeric/segments.hpp"
 #include "tvs14.hpp"
 

@@ -1,13 +1,13 @@
 // multiply_into (its own small kernel up to 64, BLAS beyond) and multiply_transposed_into
 // against Eigen's products: every shape from 1 to 37 and a few beyond the kernel's limit,
 // alpha and beta cases, and beta = 0 not reading C (as BLAS does not).
+#include "numeric/gemm.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
 #include <random>
-
-#include "numeric/gemm.hpp"
 
 namespace dynalist::numeric {
 namespace {
