@@ -101,21 +101,17 @@ std::optional<std::vector<ModeSample>> ContinuedSolver::State::solve(double spee
   if (system_started && system.size() == sys_a.rows() && psi.size() == plan->instances()) {
     // The previous solution in this speed's coordinates: eta_new = Psi_new^+ Psi_old eta_old,
     // scaled as the pencil is. The instances of one component share their modes: one carry.
-    auto same = [](const MatrixXd& x, const MatrixXd& y) {
-      return x.rows() == y.rows() && x.cols() == y.cols() && x == y;
-    };
-    std::size_t held = plan->instances();  // the instance whose carry is held
+    const numeric::ComponentData* held = nullptr;  // the component whose carry is held
     MatrixXd carry;
     for (std::size_t k = 0; k < plan->instances(); ++k) {
       const MatrixXd& basis = plan->modes(k);
       const Eigen::Index m = basis.cols();
       if (m == 0) continue;
-      if (held == plan->instances() || !same(plan->modes(held), basis) ||
-          !same(psi[held], psi[k])) {
+      if (plan->component(k) != held) {
         // Square when every mode is kept (an LU does); a least-squares fit otherwise.
         carry = basis.rows() == m ? MatrixXd(basis.partialPivLu().solve(psi[k]))
                                   : MatrixXd(basis.colPivHouseholderQr().solve(psi[k]));
-        held = k;
+        held = plan->component(k);
       }
       const Eigen::Index at = plan->eta_offset(k);
       const VectorXd d = scale.segment(at, m);

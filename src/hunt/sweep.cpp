@@ -1,9 +1,6 @@
 #include "hunt/sweep.hpp"
 
 #include <atomic>
-#if defined(__GLIBC__)
-#include <malloc.h>
-#endif
 #include <chrono>
 #include <cmath>
 #include <exception>
@@ -11,6 +8,10 @@
 #include <optional>
 #include <stdexcept>
 #include <thread>
+
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 
 #include "diag/diagnostic.hpp"
 #include "hunt/continued_solver.hpp"

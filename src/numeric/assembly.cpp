@@ -43,11 +43,9 @@ std::optional<MatrixXd> real_mode_basis(const ComponentData& c) {
   return basis;
 }
 
-namespace {
-
 template <class S>
-EigenMatrix<S> basis_of(const Instance& inst, const MatrixXd& e, const EigenMatrix<S>& psi,
-                        int ni) {
+EigenMatrix<S> instance_basis(const Instance& inst, const MatrixXd& e, const EigenMatrix<S>& psi,
+                              int ni) {
   const int n = inst.ordered, nn = inst.nonfree, nf = n - nn;
   const int m = static_cast<int>(psi.cols());
   EigenMatrix<S> z = EigenMatrix<S>::Zero(2 * n, 2 * ni + m);
@@ -60,6 +58,30 @@ EigenMatrix<S> basis_of(const Instance& inst, const MatrixXd& e, const EigenMatr
   return z;
 }
 
+std::vector<int> system_indices(int ni, int eta_offset, int modes) {
+  std::vector<int> global(static_cast<std::size_t>(2 * ni + modes));
+  for (int l = 0; l < 2 * ni + modes; ++l) {
+    global[static_cast<std::size_t>(l)] = l < 2 * ni ? l : eta_offset + (l - 2 * ni);
+  }
+  return global;
+}
+
+template <class S>
+void add_share(const std::vector<int>& global, const EigenMatrix<S>& a_local,
+               const EigenMatrix<S>& b_local, EigenMatrix<S>& a, EigenMatrix<S>& b) {
+  const auto local = static_cast<int>(global.size());
+  for (int col = 0; col < local; ++col) {
+    const int gc = global[static_cast<std::size_t>(col)];
+    for (int row = 0; row < local; ++row) {
+      const int gr = global[static_cast<std::size_t>(row)];
+      a(gr, gc) += a_local(row, col);
+      b(gr, gc) += b_local(row, col);
+    }
+  }
+}
+
+namespace {
+
 // Sum over the instances of Z_k^T A_k Z_k (and B), each Z_k written out for its instance
 // only.
 template <class S>
@@ -70,13 +92,11 @@ void add_instances(const Coupling& cp, const Assembled<S>& sys, EigenMatrix<S>& 
   for (const auto& p : sys.modes) size += static_cast<int>(p.cols());
   a.setZero(size, size);
   b.setZero(size, size);
-  std::vector<int> global;
   for (std::size_t k = 0; k < cp.instances.size(); ++k) {
     const Instance& inst = cp.instances[k];
     const ComponentData& c = *inst.data;
     const int m = static_cast<int>(sys.modes[k].cols());
-    const int local = 2 * ni + m;
-    const EigenMatrix<S> z = basis_of(inst, sys.nonfree_map[k], sys.modes[k], ni);
+    const EigenMatrix<S> z = instance_basis(inst, sys.nonfree_map[k], sys.modes[k], ni);
 
     const auto phi = view(c.phi);
     const MatrixXd mo = phi.transpose() * view(c.mass) * phi;
@@ -86,19 +106,7 @@ void add_instances(const Coupling& cp, const Assembled<S>& sys, EigenMatrix<S>& 
     build_state_form(mo, co, ko, ak, bk);
     const EigenMatrix<S> a_loc = z.transpose() * (ak.cast<S>() * z);
     const EigenMatrix<S> b_loc = z.transpose() * (bk.cast<S>() * z);
-
-    global.resize(static_cast<std::size_t>(local));
-    for (int l = 0; l < local; ++l) {
-      global[static_cast<std::size_t>(l)] = l < 2 * ni ? l : sys.eta_offset[k] + (l - 2 * ni);
-    }
-    for (int col = 0; col < local; ++col) {
-      const int gc = global[static_cast<std::size_t>(col)];
-      for (int row = 0; row < local; ++row) {
-        const int gr = global[static_cast<std::size_t>(row)];
-        a(gr, gc) += a_loc(row, col);
-        b(gr, gc) += b_loc(row, col);
-      }
-    }
+    add_share(system_indices(ni, sys.eta_offset[k], m), a_loc, b_loc, a, b);
   }
 }
 
@@ -128,7 +136,7 @@ void assemble_again(const Coupling& cp, const Assembled<S>& sys, EigenMatrix<S>&
 
 template <class S>
 EigenMatrix<S> local_basis(const Coupling& cp, const Assembled<S>& sys, std::size_t k) {
-  return basis_of(cp.instances[k], sys.nonfree_map[k], sys.modes[k], sys.independent);
+  return instance_basis(cp.instances[k], sys.nonfree_map[k], sys.modes[k], sys.independent);
 }
 
 template <class S>
@@ -208,6 +216,12 @@ VectorXcd packed_column(const MatrixXd& x, Eigen::Index j, int member) {
 
 template Assembled<double> assemble(const Coupling&, const std::vector<MatrixXd>&);
 template Assembled<cdouble> assemble(const Coupling&, const std::vector<MatrixXcd>&);
+template MatrixXd instance_basis(const Instance&, const MatrixXd&, const MatrixXd&, int);
+template MatrixXcd instance_basis(const Instance&, const MatrixXd&, const MatrixXcd&, int);
+template void add_share(const std::vector<int>&, const MatrixXd&, const MatrixXd&, MatrixXd&,
+                        MatrixXd&);
+template void add_share(const std::vector<int>&, const MatrixXcd&, const MatrixXcd&, MatrixXcd&,
+                        MatrixXcd&);
 template void assemble_again(const Coupling&, const Assembled<double>&, MatrixXd&, MatrixXd&);
 template void assemble_again(const Coupling&, const Assembled<cdouble>&, MatrixXcd&, MatrixXcd&);
 template MatrixXd local_basis(const Coupling&, const Assembled<double>&, std::size_t);

@@ -57,6 +57,20 @@ template <class S>
 void assemble_again(const Coupling& cp, const Assembled<S>& sys, EigenMatrix<S>& a,
                     EigenMatrix<S>& b);
 
+// Z_k of an instance from its E_k and Psi_k (N_in = ni), dense (2 * ordered x 2 N_in + m_k).
+template <class S>
+EigenMatrix<S> instance_basis(const Instance& inst, const MatrixXd& e, const EigenMatrix<S>& psi,
+                              int ni);
+
+// The system index of each local coordinate [v_i ; x_i ; eta_k] of an instance whose eta_k
+// starts at eta_offset.
+std::vector<int> system_indices(int ni, int eta_offset, int modes);
+
+// Adds an instance's share Z_k^T A_k Z_k (and B's) at those indices.
+template <class S>
+void add_share(const std::vector<int>& global, const EigenMatrix<S>& a_local,
+               const EigenMatrix<S>& b_local, EigenMatrix<S>& a, EigenMatrix<S>& b);
+
 // Z_k of instance k, dense (2 * ordered x 2 N_in + m_k).
 template <class S>
 EigenMatrix<S> local_basis(const Coupling& cp, const Assembled<S>& sys, std::size_t k);

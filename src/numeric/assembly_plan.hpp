@@ -35,6 +35,8 @@ class AssemblyPlan {
   int size() const { return size_; }
   std::size_t instances() const { return parts_.size(); }
   int eta_offset(std::size_t k) const { return parts_[k].eta_offset; }
+  // Instance k's component data (instances of one component share their modes).
+  const ComponentData* component(std::size_t k) const { return parts_[k].instance.data; }
   // Instance k's kept modes as the real basis the pencil is written in (2 NFREE x m_k).
   const MatrixXd& modes(std::size_t k) const { return parts_[k].psi; }
 
@@ -46,8 +48,8 @@ class AssemblyPlan {
 
  private:
   struct Part {
-    const ComponentData* data = nullptr;
-    int eta_offset = 0, n = 0, nonfree = 0, modes = 0, spatial_offset = 0;
+    Instance instance;
+    int eta_offset = 0, modes = 0;
     MatrixXd e, psi, z, ak, bk, a_local, b_local, tmp;
     MatrixXd phi, mass, damping, stiffness, mo, co, ko;  // the inputs last read, PHI^T X PHI
     std::vector<int> global;                             // local coordinate -> system coordinate

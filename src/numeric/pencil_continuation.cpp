@@ -421,6 +421,7 @@ void PencilContinuation::align_previous_clusters(const MatrixXd& a) {
       if (member_[static_cast<std::size_t>(s)] != 0) cols.push_back(s + 1);
     }
     const auto k = static_cast<Eigen::Index>(cols.size());
+    const bool pairs = member_[static_cast<std::size_t>(members[0])] != 0;
     MatrixXd r(k, k);
     for (Eigen::Index j = 0; j < k; ++j) {
       for (Eigen::Index i = 0; i < k; ++i) {
@@ -430,7 +431,7 @@ void PencilContinuation::align_previous_clusters(const MatrixXd& a) {
     // Pairs mix as complex numbers do (2 x 2 blocks p I + q J): a general real R would add
     // the very coupling between a pair and its partner's conjugate that Newton then has to
     // remove again (measured: first steps of 2.5e-4 inside the clusters, 4e-7 without).
-    if (member_[static_cast<std::size_t>(members[0])] != 0) {
+    if (pairs) {
       for (Eigen::Index i = 0; i < k; i += 2) {
         for (Eigen::Index j = 0; j < k; j += 2) {
           const double p = 0.5 * (r(i, j) + r(i + 1, j + 1));
@@ -442,7 +443,7 @@ void PencilContinuation::align_previous_clusters(const MatrixXd& a) {
       }
     }
     MatrixXd ri;
-    if (k == 4 && member_[static_cast<std::size_t>(members[0])] != 0) {
+    if (pairs && k == 4) {
       // Two pairs (the common cluster): R is a complex 2 x 2 in real form; its inverse in
       // closed form.
       const cdouble r00(r(0, 0), r(0, 1)), r01(r(0, 2), r(0, 3)), r10(r(2, 0), r(2, 1)),

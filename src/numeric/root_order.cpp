@@ -63,18 +63,23 @@ std::vector<int> mode_order(const std::vector<cdouble>& roots) {
 std::vector<int> print_order(const std::vector<cdouble>& roots) {
   const std::size_t n = roots.size();
   std::vector<int> p = identity(n);
-  std::vector<double> mod(n);
+  std::vector<double> mod(n), key(n);
   for (std::size_t i = 0; i < n; ++i) mod[i] = std::abs(roots[i]);
-  auto before = [&](int a, int b) {
-    const auto ua = static_cast<std::size_t>(a), ub = static_cast<std::size_t>(b);
-    const double ka = modulus_key(roots[ua]), kb = modulus_key(roots[ub]);
-    if (ka != kb) return ka > kb;
-    return within_modulus_before(roots[ua], roots[ub]);
+  // Sorts [first, last) by key, formatting each member's key once.
+  auto sort_by_key = [&](std::vector<int>::iterator first, std::vector<int>::iterator last) {
+    for (auto it = first; it != last; ++it) {
+      key[static_cast<std::size_t>(*it)] = modulus_key(roots[static_cast<std::size_t>(*it)]);
+    }
+    std::sort(first, last, [&](int a, int b) {
+      const auto ua = static_cast<std::size_t>(a), ub = static_cast<std::size_t>(b);
+      if (key[ua] != key[ub]) return key[ua] > key[ub];
+      return within_modulus_before(roots[ua], roots[ub]);
+    });
   };
   bool finite = true;
   for (const double m : mod) finite = finite && std::isfinite(m);
   if (!finite) {  // NaN has no place in a sort by modulus: every key, as formatted
-    std::sort(p.begin(), p.end(), before);
+    sort_by_key(p.begin(), p.end());
     return p;
   }
   std::sort(p.begin(), p.end(), [&](int a, int b) {
@@ -90,8 +95,8 @@ std::vector<int> print_order(const std::vector<cdouble>& roots) {
       ++end;
     }
     if (end - start > 1) {
-      std::sort(p.begin() + static_cast<std::ptrdiff_t>(start),
-                p.begin() + static_cast<std::ptrdiff_t>(end), before);
+      sort_by_key(p.begin() + static_cast<std::ptrdiff_t>(start),
+                  p.begin() + static_cast<std::ptrdiff_t>(end));
     }
     start = end;
   }
