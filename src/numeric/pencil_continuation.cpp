@@ -565,6 +565,9 @@ ContinuationStatus PencilContinuation::compute(const MatrixXd& a, const MatrixXd
   }
   // The solution held is the last converged one; with a previous one too, a secant step.
   const bool resumed = status_ == ContinuationStatus::converged;
+  status_ = ContinuationStatus::not_converged;
+  bool ok = false;
+  int steps = 0;
   if (resumed) {
     x_last_ = x_;
     w_last_ = w_;
@@ -572,55 +575,23 @@ ContinuationStatus PencilContinuation::compute(const MatrixXd& a, const MatrixXd
       align_previous_clusters(a);
       x_ += extrapolate * (x_ - x_previous_);
       w_ += extrapolate * (w_ - w_previous_);
+      ok = newton(a, b);
+      steps = iterations_;
+      // Near a point where two roots meet the trajectory bends faster than a secant follows
+      // (measured: most failures at low speed were the first step from the secant): the
+      // last solution itself is the better start, and far cheaper than a new QZ.
+      if (!ok) {
+        x_ = x_last_;
+        w_ = w_last_;
+      }
     }
   }
-  status_ = ContinuationStatus::not_converged;
-  const double na = a.norm(), nb = b.norm();
-  double previous = INFINITY, last_step = INFINITY;
-  bool done = false;
-  for (iterations_ = 1; iterations_ <= max_iterations_ && !done; ++iterations_) {
-    multiply_into(a, x_, p_);
-    multiply_into(b, x_, q_);
-    // After a small step the remaining error is about its square: check the residual
-    // before paying for another full step.
-    if (last_step < 1e-4 && !unseparated_) {
-      measure_residual(na, nb);
-      if (residual_ <= residual_tolerance_) break;
-    }
-    multiply_into(p_, w_, tmp_, -1.0);
-    tmp_.diagonal().array() += 1.0;
-    const double off_inverse = tmp_.cwiseAbs().maxCoeff();
-    if (!std::isfinite(off_inverse)) return status_;
-    if (off_inverse < 0.25) {  // Newton-Schulz converges: W += W (I - P W)
-      e_ = w_;
-      multiply_into(e_, tmp_, w_, 1.0, 1.0);
-    } else {  // too far for it (A's own scale can differ much from the pencil's): factor
-      lu_.compute(p_);
-      w_ = lu_.inverse();
-      if (!w_.allFinite()) return status_;
-    }
-    multiply_into(w_, q_, e_, -1.0);
-    if (!canonical_blocks()) return status_;
-    find_clusters();
-    if (!diagonalise_clusters() || !canonical_blocks(true)) return status_;
-    const double step = newton_correction();
-    if (!(step < 0.5)) return status_;
-    // At rounding level, or no longer shrinking there: P and Q are those of X.
-    if (!unseparated_ &&
-        ((step < 1e-11 && off_inverse < 1e-11) || (step < 1e-9 && step > 0.1 * previous))) {
-      multiply_into(a, x_, p_);  // the blocks' changes of basis moved X since P and Q
-      multiply_into(b, x_, q_);
-      measure_residual(na, nb);
-      done = true;
-      break;
-    }
-    previous = last_step = step;
-    multiply_into(x_, f_, tmp_);  // X <- X (I + F), W <- (I - F) W
-    x_ += tmp_;
-    multiply_into(f_, w_, tmp_);
-    w_ -= tmp_;
+  if (!ok) {
+    ok = newton(a, b);
+    steps += iterations_;
   }
-  if (iterations_ > max_iterations_ || !(residual_ <= residual_tolerance_)) {
+  iterations_ = steps;
+  if (!ok) {
     if (resumed) {  // keep the last good solution for a restart decision by the caller
       x_ = x_last_;
       w_ = w_last_;
@@ -633,6 +604,55 @@ ContinuationStatus PencilContinuation::compute(const MatrixXd& a, const MatrixXd
   have_previous_ = resumed;
   status_ = ContinuationStatus::converged;
   return status_;
+}
+
+// Newton steps from the held X and W (see the top of the header); true when every root's
+// residual is at the tolerance. iterations_ counts the steps taken.
+bool PencilContinuation::newton(const MatrixXd& a, const MatrixXd& b) {
+  const double na = a.norm(), nb = b.norm();
+  double previous = INFINITY, last_step = INFINITY;
+  for (iterations_ = 1; iterations_ <= max_iterations_; ++iterations_) {
+    multiply_into(a, x_, p_);
+    multiply_into(b, x_, q_);
+    // After a small step the remaining error is about its square: check the residual
+    // before paying for another full step.
+    if (last_step < 1e-4 && !unseparated_) {
+      measure_residual(na, nb);
+      if (residual_ <= residual_tolerance_) return true;
+    }
+    multiply_into(p_, w_, tmp_, -1.0);
+    tmp_.diagonal().array() += 1.0;
+    const double off_inverse = tmp_.cwiseAbs().maxCoeff();
+    if (!std::isfinite(off_inverse)) return false;
+    if (off_inverse < 0.25) {  // Newton-Schulz converges: W += W (I - P W)
+      e_ = w_;
+      multiply_into(e_, tmp_, w_, 1.0, 1.0);
+    } else {  // too far for it (A's own scale can differ much from the pencil's): factor
+      lu_.compute(p_);
+      w_ = lu_.inverse();
+      if (!w_.allFinite()) return false;
+    }
+    multiply_into(w_, q_, e_, -1.0);
+    if (!canonical_blocks()) return false;
+    find_clusters();
+    if (!diagonalise_clusters() || !canonical_blocks(true)) return false;
+    const double step = newton_correction();
+    if (!(step < 0.5)) return false;
+    // At rounding level, or no longer shrinking there: P and Q are those of X.
+    if (!unseparated_ &&
+        ((step < 1e-11 && off_inverse < 1e-11) || (step < 1e-9 && step > 0.1 * previous))) {
+      multiply_into(a, x_, p_);  // the blocks' changes of basis moved X since P and Q
+      multiply_into(b, x_, q_);
+      measure_residual(na, nb);
+      return residual_ <= residual_tolerance_;
+    }
+    previous = last_step = step;
+    multiply_into(x_, f_, tmp_);  // X <- X (I + F), W <- (I - F) W
+    x_ += tmp_;
+    multiply_into(f_, w_, tmp_);
+    w_ -= tmp_;
+  }
+  return false;
 }
 
 }  // namespace dynalist::numeric

@@ -86,6 +86,7 @@ class PencilContinuation {
   bool diagonalise_clusters();
   bool diagonalise_pair_of_pairs(Eigen::Index s0, Eigen::Index s1, const MatrixXcd& h);
   bool diagonalise_real_cluster(const std::vector<Eigen::Index>& members);
+  bool newton(const MatrixXd& a, const MatrixXd& b);
   double newton_correction();
   void normalise_columns();
   void measure_residual(double norm_a, double norm_b);

@@ -158,6 +158,23 @@ TEST(ContinuedSweep, SameBitsOnOneAndTwoThreads) {
   }
 }
 
+// Between 80 and 95 ft/s a pair bends towards its split faster than the secant predictor
+// follows: every third speed the step from the secant fails (a pair's block gets real
+// eigenvalues). Newton from the last solution itself then carries it, with no new QZ.
+TEST(ContinuedSweep, FallsBackFromTheSecantToTheLastSolutionBeforeQz) {
+  const VehicleModel model(tvs14_vehicle(), -1);
+  ContinuedSolver solver(model);
+  for (const double v : speed_grid(77.0, 95.0, 1.5)) {
+    const auto got = solver.solve(v);
+    const auto want = model.solve(v);
+    ASSERT_EQ(got.size(), want.size());
+    for (std::size_t j = 0; j < got.size(); ++j) {
+      EXPECT_LT(std::abs(got[j].lambda - want[j].lambda), 1e-6 * std::abs(want[j].lambda)) << v;
+    }
+  }
+  EXPECT_EQ(solver.qz_starts(), 2);  // the first speed's truck and system
+}
+
 // A jump far beyond what Newton can bridge (50 -> 1500 ft/s) is caught and restarted from
 // QZ: the answer is still QZ's.
 TEST(ContinuedSweep, RestartsWhereTheJumpIsTooLarge) {
