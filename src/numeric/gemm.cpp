@@ -3,6 +3,7 @@
 #include <complex>
 #include <cstddef>
 #include <stdexcept>
+#include <vector>
 
 #if defined(__x86_64__)
 #include <immintrin.h>
@@ -35,42 +36,55 @@ void check(const M& a, const M& b) {
 // a plain column-by-column one, four rows to an AVX2 register with FMA, about as fast as
 // OpenBLAS's for these sizes on one thread; it sums in another order than BLAS (to rounding
 // the same: tests/numeric/gemm_test.cpp). Used where no printed digit depends on the order:
-// multiply_into (the sweep's continuation and assembly plan), never product() or dgemm().
+// multiply_into, multiply_transposed_into and small_dgemm (the sweep's continuation and
+// assembly plan), never product() or dgemm(). OpenBLAS's lock is then out of the sweep
+// altogether but for QZ restarts.
 constexpr int small_limit = 64;
 
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
 // C(i0 : i0 + 4R, j0 : j0 + NC) with R registers of four rows (the last one masked to the
 // rows that exist) and NC columns: R x NC independent sums, enough to keep the FMA units
-// busy, and each load of A used NC times.
+// busy, and each load of A used NC times. Column-major, leading dimensions lda, ldb, ldc.
+struct Operands {
+  int k;
+  double alpha;
+  const double* a;
+  int lda;
+  const double* b;
+  int ldb;
+  double beta;
+  double* c;
+  int ldc;
+};
+
 template <int R, int NC>
-__attribute__((target("avx2,fma"))) inline void block(int m, int k, double alpha, const double* a,
-                                                      const double* b, double beta, double* c,
-                                                      int i0, int j0, __m256i last) {
+__attribute__((target("avx2,fma"))) inline void block(const Operands& o, int i0, int j0,
+                                                      __m256i last) {
   __m256d s[R][NC];
   for (int r = 0; r < R; ++r) {
     for (int q = 0; q < NC; ++q) s[r][q] = _mm256_setzero_pd();
   }
-  for (int l = 0; l < k; ++l) {
-    const double* al = a + static_cast<std::ptrdiff_t>(l) * m + i0;
+  for (int l = 0; l < o.k; ++l) {
+    const double* al = o.a + static_cast<std::ptrdiff_t>(l) * o.lda + i0;
     __m256d x[NC];
     for (int q = 0; q < NC; ++q)
-      x[q] = _mm256_set1_pd(b[static_cast<std::ptrdiff_t>(j0 + q) * k + l]);
+      x[q] = _mm256_set1_pd(o.b[static_cast<std::ptrdiff_t>(j0 + q) * o.ldb + l]);
     for (int r = 0; r < R; ++r) {
       const __m256d v =
           r == R - 1 ? _mm256_maskload_pd(al + 4 * r, last) : _mm256_loadu_pd(al + 4 * r);
       for (int q = 0; q < NC; ++q) s[r][q] = _mm256_fmadd_pd(v, x[q], s[r][q]);
     }
   }
-  const __m256d va = _mm256_set1_pd(alpha), vb = _mm256_set1_pd(beta);
+  const __m256d va = _mm256_set1_pd(o.alpha), vb = _mm256_set1_pd(o.beta);
   for (int q = 0; q < NC; ++q) {
-    double* cq = c + static_cast<std::ptrdiff_t>(j0 + q) * m + i0;
+    double* cq = o.c + static_cast<std::ptrdiff_t>(j0 + q) * o.ldc + i0;
     for (int r = 0; r < R; ++r) {
       __m256d v = _mm256_mul_pd(va, s[r][q]);
       if (r == R - 1) {
-        if (beta != 0.0) v = _mm256_fmadd_pd(vb, _mm256_maskload_pd(cq + 4 * r, last), v);
+        if (o.beta != 0.0) v = _mm256_fmadd_pd(vb, _mm256_maskload_pd(cq + 4 * r, last), v);
         _mm256_maskstore_pd(cq + 4 * r, last, v);
       } else {
-        if (beta != 0.0) v = _mm256_fmadd_pd(vb, _mm256_loadu_pd(cq + 4 * r), v);
+        if (o.beta != 0.0) v = _mm256_fmadd_pd(vb, _mm256_loadu_pd(cq + 4 * r), v);
         _mm256_storeu_pd(cq + 4 * r, v);
       }
     }
@@ -80,49 +94,68 @@ __attribute__((target("avx2,fma"))) inline void block(int m, int k, double alpha
 // Three columns at a time: at most 4 x 3 sums and 3 broadcasts, within the 16 registers
 // (wider blocks spill: measured slower).
 template <int R>
-__attribute__((target("avx2,fma"))) void columns(int m, int n, int k, double alpha, const double* a,
-                                                 const double* b, double beta, double* c, int i0,
-                                                 __m256i last) {
+__attribute__((target("avx2,fma"))) void columns(const Operands& o, int n, int i0, __m256i last) {
   int j = 0;
-  for (; j + 3 <= n; j += 3) block<R, 3>(m, k, alpha, a, b, beta, c, i0, j, last);
-  for (; j < n; ++j) block<R, 1>(m, k, alpha, a, b, beta, c, i0, j, last);
+  for (; j + 3 <= n; j += 3) block<R, 3>(o, i0, j, last);
+  for (; j < n; ++j) block<R, 1>(o, i0, j, last);
 }
 
-__attribute__((target("avx2,fma"))) void small_kernel(int m, int n, int k, double alpha,
-                                                      const double* a, const double* b, double beta,
-                                                      double* c) {
+__attribute__((target("avx2,fma"))) void small_kernel(int m, int n, const Operands& o) {
   const __m256i all = _mm256_set1_epi64x(-1);
   int i0 = 0;
-  for (; m - i0 > 16; i0 += 16) columns<4>(m, n, k, alpha, a, b, beta, c, i0, all);
+  for (; m - i0 > 16; i0 += 16) columns<4>(o, n, i0, all);
   const int rows = m - i0;  // 1..16: ceil(rows / 4) registers, the last one masked
   const int tail = rows % 4 == 0 ? 4 : rows % 4;
   const __m256i last =
       _mm256_setr_epi64x(-1, tail > 1 ? -1 : 0, tail > 2 ? -1 : 0, tail > 3 ? -1 : 0);
   switch ((rows + 3) / 4) {
     case 1:
-      columns<1>(m, n, k, alpha, a, b, beta, c, i0, last);
+      columns<1>(o, n, i0, last);
       break;
     case 2:
-      columns<2>(m, n, k, alpha, a, b, beta, c, i0, last);
+      columns<2>(o, n, i0, last);
       break;
     case 3:
-      columns<3>(m, n, k, alpha, a, b, beta, c, i0, last);
+      columns<3>(o, n, i0, last);
       break;
     default:
-      columns<4>(m, n, k, alpha, a, b, beta, c, i0, last);
+      columns<4>(o, n, i0, last);
       break;
   }
 }
 
-bool small_product(int m, int n, int k, double alpha, const double* a, const double* b, double beta,
-                   double* c) {
+// x^T (rows x cols, leading dimension ld) into t, cols x rows and dense.
+const double* transposed(const double* x, int rows, int cols, int ld, std::vector<double>& t) {
+  t.resize(static_cast<std::size_t>(rows) * static_cast<std::size_t>(cols));
+  for (int j = 0; j < cols; ++j)
+    for (int i = 0; i < rows; ++i)
+      t[static_cast<std::size_t>(i) * static_cast<std::size_t>(cols) +
+        static_cast<std::size_t>(j)] = x[static_cast<std::ptrdiff_t>(j) * ld + i];
+  return t.data();
+}
+
+// C = alpha op(A) op(B) + beta C by the kernel when every dimension is small (a transposed
+// operand copied out first: the kernel reads A by columns and B by rows of its columns);
+// false when it cannot (no AVX2/FMA, or too large), C untouched.
+bool small_product(char op_a, char op_b, int m, int n, int k, double alpha, const double* a,
+                   int lda, const double* b, int ldb, double beta, double* c, int ldc) {
   static const bool avx2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
   if (!avx2 || m > small_limit || n > small_limit || k > small_limit) return false;
-  small_kernel(m, n, k, alpha, a, b, beta, c);
+  thread_local std::vector<double> ta, tb;
+  if (op_a == 'T') {
+    a = transposed(a, k, m, lda, ta);
+    lda = m;
+  }
+  if (op_b == 'T') {
+    b = transposed(b, n, k, ldb, tb);
+    ldb = k;
+  }
+  small_kernel(m, n, Operands{k, alpha, a, lda, b, ldb, beta, c, ldc});
   return true;
 }
 #else
-bool small_product(int, int, int, double, const double*, const double*, double, double*) {
+bool small_product(char, char, int, int, int, double, const double*, int, const double*, int,
+                   double, double*, int) {
   return false;
 }
 #endif
@@ -166,7 +199,7 @@ void multiply_into(const MatrixXd& a, const MatrixXd& b, MatrixXd& c, double alp
   if (!prepare_output(c, a.rows(), b.cols(), a.cols(), beta)) return;
   const int m = static_cast<int>(a.rows()), n = static_cast<int>(b.cols()),
             k = static_cast<int>(a.cols());
-  if (small_product(m, n, k, alpha, a.data(), b.data(), beta, c.data())) return;
+  if (small_product('N', 'N', m, n, k, alpha, a.data(), m, b.data(), k, beta, c.data(), m)) return;
   dgemm_("N", "N", &m, &n, &k, &alpha, a.data(), &m, b.data(), &k, &beta, c.data(), &m, 1, 1);
 }
 
@@ -176,12 +209,28 @@ void dgemm(char op_a, char op_b, int m, int n, int k, double alpha, const double
   dgemm_(&op_a, &op_b, &m, &n, &k, &alpha, a, &lda, b, &ldb, &beta, c, &ldc, 1, 1);
 }
 
+void small_dgemm(char op_a, char op_b, int m, int n, int k, double alpha, const double* a, int lda,
+                 const double* b, int ldb, double beta, double* c, int ldc) {
+  if (m == 0 || n == 0) return;
+  if (k == 0) {  // C = beta C, as BLAS leaves it
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < m; ++i) {
+        double& x = c[static_cast<std::ptrdiff_t>(j) * ldc + i];
+        x = beta == 0.0 ? 0.0 : beta * x;
+      }
+    return;
+  }
+  if (small_product(op_a, op_b, m, n, k, alpha, a, lda, b, ldb, beta, c, ldc)) return;
+  dgemm_(&op_a, &op_b, &m, &n, &k, &alpha, a, &lda, b, &ldb, &beta, c, &ldc, 1, 1);
+}
+
 void multiply_transposed_into(const MatrixXd& a, const MatrixXd& b, MatrixXd& c, double alpha,
                               double beta) {
   if (a.rows() != b.rows()) throw std::invalid_argument("product: inner dimensions differ");
   if (!prepare_output(c, a.cols(), b.cols(), a.rows(), beta)) return;
   const int m = static_cast<int>(a.cols()), n = static_cast<int>(b.cols()),
             k = static_cast<int>(a.rows());
+  if (small_product('T', 'N', m, n, k, alpha, a.data(), k, b.data(), k, beta, c.data(), m)) return;
   dgemm_("T", "N", &m, &n, &k, &alpha, a.data(), &k, b.data(), &k, &beta, c.data(), &m, 1, 1);
 }
 

@@ -22,8 +22,14 @@ void multiply_into(const MatrixXd& a, const MatrixXd& b, MatrixXd& c, double alp
 // outerStride()): C = alpha op(A) op(B) + beta C, op = 'N' or 'T', C m x n.
 void dgemm(char op_a, char op_b, int m, int n, int k, double alpha, const double* a, int lda,
            const double* b, int ldb, double beta, double* c, int ldc);
-// The same with a transposed: c = alpha * a^T * b + beta * c.
-void multiply_transposed_into(const MatrixXd& a, const MatrixXd& b, MatrixXd& c,
-                              double alpha = 1.0, double beta = 0.0);
+// dgemm() by multiply_into's own kernel when every dimension is at most 64 (BLAS beyond):
+// the sweep's changes of coordinates, from several threads at once (see gemm.cpp). It sums
+// in another order than BLAS: never for a printed digit.
+void small_dgemm(char op_a, char op_b, int m, int n, int k, double alpha, const double* a, int lda,
+                 const double* b, int ldb, double beta, double* c, int ldc);
+// The same with a transposed: c = alpha * a^T * b + beta * c (the kernel up to 64, as
+// multiply_into).
+void multiply_transposed_into(const MatrixXd& a, const MatrixXd& b, MatrixXd& c, double alpha = 1.0,
+                              double beta = 0.0);
 
 }  // namespace dynalist::numeric

@@ -139,12 +139,12 @@ void PencilContinuation::change_coordinates(Eigen::Index first, const MatrixXd& 
   const int mi = static_cast<int>(m), n = static_cast<int>(x_.cols());
   auto apply = [&](MatrixXd& x, MatrixXd& w) {
     tmp_.resize(m, n);  // S X(first.., :)
-    dgemm('N', 'N', mi, n, mi, 1.0, s.data(), mi, x.data() + first, static_cast<int>(x.rows()), 0.0,
-          tmp_.data(), mi);
+    small_dgemm('N', 'N', mi, n, mi, 1.0, s.data(), mi, x.data() + first,
+                static_cast<int>(x.rows()), 0.0, tmp_.data(), mi);
     x.middleRows(first, m) = tmp_;
     tmp_.resize(n, m);  // W(:, first..) S^T
-    dgemm('N', 'T', n, mi, mi, 1.0, w.col(first).data(), static_cast<int>(w.rows()), s.data(), mi,
-          0.0, tmp_.data(), n);
+    small_dgemm('N', 'T', n, mi, mi, 1.0, w.col(first).data(), static_cast<int>(w.rows()), s.data(),
+                mi, 0.0, tmp_.data(), n);
     w.middleCols(first, m) = tmp_;
   };
   apply(x_, w_);

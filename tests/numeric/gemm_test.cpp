@@ -1,6 +1,7 @@
 // multiply_into (its own small kernel up to 64, BLAS beyond) and multiply_transposed_into
 // against Eigen's products: every shape from 1 to 37 and a few beyond the kernel's limit,
-// alpha and beta cases, and beta = 0 not reading C (as BLAS does not).
+// alpha and beta cases, and beta = 0 not reading C (as BLAS does not); small_dgemm's
+// transposes and leading dimensions.
 #include "numeric/gemm.hpp"
 
 #include <gtest/gtest.h>
@@ -73,6 +74,43 @@ TEST(Gemm, TransposedAndStrided) {
   MatrixXd out(5, 6);
   dgemm('N', 'N', 5, 6, 5, 1.0, s.data(), 5, x.data() + 3, 10, 0.0, out.data(), 5);
   expect_close(out, s * x.middleRows(3, 5), "S X(3:8, :)", 5, 6, 5);
+}
+
+// small_dgemm against Eigen on blocks inside larger storage, for each op pair: C is a block
+// of a bigger matrix whose other entries must stay as they were, A and B blocks with their
+// own leading dimensions; then k = 0 (C = beta C) and sizes past the kernel's limit (BLAS).
+TEST(Gemm, SmallDgemmEveryOpOnBlocks) {
+  std::mt19937 rng(8);
+  for (const char op_a : {'N', 'T'}) {
+    for (const char op_b : {'N', 'T'}) {
+      for (int m : {1, 4, 5, 12, 17, 28, 64, 70}) {
+        for (int n : {1, 3, 13, 28}) {
+          for (int k : {1, 6, 28, 66}) {
+            // op(A) is m x k: A itself k x m when transposed, stored in a block with 3 more rows.
+            const int ar = op_a == 'N' ? m : k, ac = op_a == 'N' ? k : m;
+            const int br = op_b == 'N' ? k : n, bc = op_b == 'N' ? n : k;
+            const MatrixXd sa = random_matrix(rng, ar + 3, ac), sb = random_matrix(rng, br + 2, bc);
+            MatrixXd sc = random_matrix(rng, m + 4, n);
+            const MatrixXd sc0 = sc;
+            const MatrixXd a = sa.middleRows(1, ar), b = sb.middleRows(2, br);
+            const MatrixXd opa = op_a == 'N' ? a : MatrixXd(a.transpose());
+            const MatrixXd opb = op_b == 'N' ? b : MatrixXd(b.transpose());
+            small_dgemm(op_a, op_b, m, n, k, -0.5, sa.data() + 1, ar + 3, sb.data() + 2, br + 2,
+                        2.0, sc.data() + 1, m + 4);
+            const MatrixXd want = -0.5 * opa * opb + 2.0 * sc0.middleRows(1, m);
+            expect_close(sc.middleRows(1, m), want, "C = -op(A) op(B) / 2 + 2 C", m, n, k);
+            EXPECT_EQ(sc.row(0), sc0.row(0)) << op_a << op_b << " m=" << m;
+            EXPECT_EQ(sc.bottomRows(3), sc0.bottomRows(3)) << op_a << op_b << " m=" << m;
+          }
+        }
+      }
+    }
+  }
+  MatrixXd c = MatrixXd::Constant(4, 4, 3.0);
+  small_dgemm('N', 'N', 4, 4, 0, 1.0, nullptr, 4, nullptr, 1, 0.5, c.data(), 4);
+  EXPECT_EQ(c, MatrixXd::Constant(4, 4, 1.5));
+  small_dgemm('N', 'N', 4, 4, 0, 1.0, nullptr, 4, nullptr, 1, 0.0, c.data(), 4);
+  EXPECT_EQ(c, MatrixXd::Zero(4, 4));
 }
 
 }  // namespace
