@@ -22,7 +22,15 @@ using numeric::VectorXcd;
 using numeric::VectorXd;
 
 struct ContinuedSolver::State {
-  explicit State(const VehicleModel& m) : model(m) {}
+  // The truck's modes are not only roots: with --keep N they are the very basis of the
+  // synthesis, so their errors reach the system's roots undamped. Its pencil is not
+  // equilibrated, and a normwise residual of 1e-12 there left modes 1e-7 off QZ's (measured:
+  // the keep-6 sweep's roots 6e-7 off once a parabola's prediction let Newton stop at its first
+  // acceptable step). QZ's own are at 1e-16; Newton reaches 1e-14 at no extra restart.
+  explicit State(const VehicleModel& m) : model(m) {
+    truck.set_residual_tolerance(truck_residual_tolerance);
+  }
+  static constexpr double truck_residual_tolerance = 1e-14;
 
   const VehicleModel& model;
   std::vector<numeric::ComponentData> file;    // the truck at the last speed, the body
@@ -34,8 +42,9 @@ struct ContinuedSolver::State {
   VectorXd scale;             // the system pencil's equilibration at the last QZ start
   std::vector<MatrixXd> psi;  // each instance's real mode basis at the last speed
   MatrixXd truck_a, truck_b, sys_a, sys_b, v, upper, lower;
-  double last_speed = NAN, previous_speed = NAN;
-  double secant = 0.0;  // (V - V_last) / (V_last - V_previous): the predictor's step ratio
+  double last_speed = NAN, previous_speed = NAN, earlier_speed = NAN;
+  double secant = 0.0;   // (V - V_last) / (V_last - V_previous): the predictor's step ratio
+  double earlier = 0.0;  // (V_previous - V_earlier) / (V_last - V_previous), for its parabola
   int qz_starts = 0, newton_iterations = 0;
 
   // QZ on (a, b), then one polishing Newton pass; false if the continuation cannot take it.
@@ -49,7 +58,7 @@ struct ContinuedSolver::State {
     return ok;
   }
   bool continue_from_last(numeric::PencilContinuation& c, const MatrixXd& a, const MatrixXd& b) {
-    const bool ok = c.compute(a, b, secant) == ContinuationStatus::converged;
+    const bool ok = c.compute(a, b, secant, earlier) == ContinuationStatus::converged;
     newton_iterations += c.iterations();
     return ok;
   }
@@ -81,6 +90,9 @@ std::optional<std::vector<ModeSample>> ContinuedSolver::State::solve(double spee
   const double step = last_speed - previous_speed;
   secant = std::isfinite(step) && step != 0.0 ? (speed - last_speed) / step : 0.0;
   if (!(std::abs(secant) <= 4.0)) secant = 0.0;  // far off the grid: no prediction
+  earlier = secant != 0.0 ? (previous_speed - earlier_speed) / step : 0.0;
+  if (!(earlier >= 0.25 && earlier <= 4.0)) earlier = 0.0;  // not monotone, or far off: a secant
+  earlier_speed = previous_speed;
   previous_speed = last_speed;
   last_speed = speed;
   truck_modes(speed);
@@ -184,7 +196,7 @@ std::vector<ModeSample> ContinuedSolver::solve(double speed) {
 
 void ContinuedSolver::restart() {
   state_->truck_started = state_->system_started = false;
-  state_->last_speed = state_->previous_speed = NAN;
+  state_->last_speed = state_->previous_speed = state_->earlier_speed = NAN;
 }
 
 int ContinuedSolver::qz_starts() const {

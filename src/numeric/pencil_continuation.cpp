@@ -13,6 +13,7 @@
 //    smaller than beta_i + beta_j, so only roots close to each other limit the step.
 #include "numeric/pencil_continuation.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -40,21 +41,61 @@ void transform_rows(MatrixXd& m, Eigen::Index s, const Eigen::Matrix2d& t) {
   }
 }
 
-// The same for any set of columns (rows) and a square t of their number.
+// The same for any set of columns (rows) and a square t of their number. Plain loops over
+// the k columns (each contiguous) and a stack copy of the old ones: these run per cluster and
+// per Newton step on 28 x 28 matrices, where Eigen's dynamic temporaries cost more than the
+// arithmetic (measured).
+constexpr Eigen::Index transform_stack = 16;
+
 void transform_columns(MatrixXd& m, const std::vector<Eigen::Index>& cols, const MatrixXd& t) {
   const auto k = static_cast<Eigen::Index>(cols.size());
-  Eigen::VectorXd g(k);
-  for (Eigen::Index r = 0; r < m.rows(); ++r) {
-    for (Eigen::Index l = 0; l < k; ++l) g(l) = m(r, cols[static_cast<std::size_t>(l)]);
-    for (Eigen::Index l = 0; l < k; ++l) m(r, cols[static_cast<std::size_t>(l)]) = g.dot(t.col(l));
+  const Eigen::Index rows = m.rows();
+  if (k > transform_stack) {
+    MatrixXd old(rows, k);
+    for (Eigen::Index l = 0; l < k; ++l) old.col(l) = m.col(cols[static_cast<std::size_t>(l)]);
+    const MatrixXd updated = old * t;
+    for (Eigen::Index l = 0; l < k; ++l) m.col(cols[static_cast<std::size_t>(l)]) = updated.col(l);
+    return;
+  }
+  const double* in[transform_stack];
+  double* out[transform_stack];
+  thread_local std::vector<double> copy;
+  copy.resize(static_cast<std::size_t>(rows * k));
+  for (Eigen::Index l = 0; l < k; ++l) {
+    double* c = m.col(cols[static_cast<std::size_t>(l)]).data();
+    std::copy(c, c + rows, copy.data() + l * rows);
+    in[l] = copy.data() + l * rows;
+    out[l] = c;
+  }
+  for (Eigen::Index j = 0; j < k; ++j) {
+    double* o = out[j];
+    const double t0 = t(0, j);
+    for (Eigen::Index r = 0; r < rows; ++r) o[r] = in[0][r] * t0;
+    for (Eigen::Index l = 1; l < k; ++l) {
+      const double tl = t(l, j);
+      const double* i = in[l];
+      for (Eigen::Index r = 0; r < rows; ++r) o[r] += i[r] * tl;
+    }
   }
 }
 void transform_rows(MatrixXd& m, const std::vector<Eigen::Index>& rows, const MatrixXd& t) {
   const auto k = static_cast<Eigen::Index>(rows.size());
-  Eigen::VectorXd g(k);
+  if (k > transform_stack) {
+    MatrixXd old(k, m.cols());
+    for (Eigen::Index l = 0; l < k; ++l) old.row(l) = m.row(rows[static_cast<std::size_t>(l)]);
+    const MatrixXd updated = t * old;
+    for (Eigen::Index l = 0; l < k; ++l) m.row(rows[static_cast<std::size_t>(l)]) = updated.row(l);
+    return;
+  }
+  double g[transform_stack];
   for (Eigen::Index c = 0; c < m.cols(); ++c) {
-    for (Eigen::Index l = 0; l < k; ++l) g(l) = m(rows[static_cast<std::size_t>(l)], c);
-    for (Eigen::Index l = 0; l < k; ++l) m(rows[static_cast<std::size_t>(l)], c) = t.row(l).dot(g);
+    double* col = m.col(c).data();
+    for (Eigen::Index l = 0; l < k; ++l) g[l] = col[rows[static_cast<std::size_t>(l)]];
+    for (Eigen::Index l = 0; l < k; ++l) {
+      double v = 0.0;
+      for (Eigen::Index q = 0; q < k; ++q) v += t(l, q) * g[q];
+      col[rows[static_cast<std::size_t>(l)]] = v;
+    }
   }
 }
 
@@ -101,7 +142,7 @@ bool PencilContinuation::start(const RealGeneralizedEigenSolver& qz, const Matri
   w_ = lu.inverse();
   if (!w_.allFinite()) return false;
   q_.setZero(n, n);
-  have_previous_ = false;
+  have_previous_ = have_earlier_ = false;
   normalise_columns();
   iterations_ = 0;
   residual_ = 0.0;
@@ -149,6 +190,7 @@ void PencilContinuation::change_coordinates(Eigen::Index first, const MatrixXd& 
   };
   apply(x_, w_);
   if (have_previous_) apply(x_previous_, w_previous_);
+  if (have_earlier_) apply(x_earlier_, w_earlier_);
 }
 
 // Brings every diagonal block of E back to canonical form by a change of the block's
@@ -400,73 +442,102 @@ bool PencilContinuation::diagonalise_real_cluster(const std::vector<Eigen::Index
 
 // A cluster's columns are a basis of its invariant subspace that diagonalise_clusters()
 // chooses anew at every parameter: from one solution to the next that basis turns within the
-// subspace by as much as the roots' tiny gap lets it, so a secant through the two would
-// extrapolate the turn, not the subspace's motion (a first-order error; measured: first
-// Newton steps of 1e-3 instead of 1e-5). The previous solution's cluster columns are
-// therefore first expressed in the last one's basis: X_prev,C R with R = W_prev,C X_last,C
-// (the coefficients of the last columns in the previous subspace), W_prev,C by R^-1. W is
-// (A X)^-1, so R = W_prev,C A X_last,C, with this pencil's A: any R near the true one does.
-void PencilContinuation::align_previous_clusters(const MatrixXd& a) {
-  bool any = false;
-  for (const auto& members : clusters_) any = any || members.size() >= 2;
-  if (!any) return;
-  // All coefficients at once, W_prev A X_last, in two products; each cluster reads its block.
-  multiply_into(a, x_, p_);
-  multiply_into(w_previous_, p_, tmp_);
+// subspace by as much as the roots' tiny gap lets it, so a prediction through the solutions
+// would extrapolate the turn, not the subspace's motion (a first-order error; measured: first
+// Newton steps of 1e-3 instead of 1e-5). Each older solution's cluster columns are therefore
+// first expressed in the last one's basis, X_old,C R with R the least-squares coefficients of
+// X_last,C in the columns of X_old,C, and W_old,C by R^-1. Least squares makes the error of R
+// second order in the step (the subspaces differ to first order, and the projection is
+// orthogonal to the difference); an oblique R = W_old A X_last, with this pencil's A rather
+// than the old one, was first order wrong, which left the predictions' error second order
+// whatever their degree (measured: a parabola's first steps 5.5e-6 against a secant's 1.5e-5).
+void PencilContinuation::align_previous_clusters() {
+  align_clusters(x_previous_, w_previous_);
+  if (have_earlier_) align_clusters(x_earlier_, w_earlier_);
+}
+
+void PencilContinuation::align_clusters(MatrixXd& x, MatrixXd& w) {
+  const Eigen::Index rows = x.rows(), n = x.cols();
+  std::vector<Eigen::Index> cols;
   for (const auto& members : clusters_) {
     if (members.size() < 2) continue;
-    std::vector<Eigen::Index> cols;
+    cols.clear();
     for (const Eigen::Index s : members) {
       cols.push_back(s);
       if (member_[static_cast<std::size_t>(s)] != 0) cols.push_back(s + 1);
     }
     const auto k = static_cast<Eigen::Index>(cols.size());
-    const bool pairs = member_[static_cast<std::size_t>(members[0])] != 0;
-    MatrixXd r(k, k);
-    for (Eigen::Index j = 0; j < k; ++j) {
-      for (Eigen::Index i = 0; i < k; ++i) {
-        r(i, j) = tmp_(cols[static_cast<std::size_t>(i)], cols[static_cast<std::size_t>(j)]);
-      }
+    const int ki = static_cast<int>(k), ri_rows = static_cast<int>(rows);
+    // The cluster's old and last columns side by side, then M = old^T [old last] (k x 2k) in
+    // one small product: every inner product the least-squares fit needs.
+    gather_.resize(rows, 2 * k);
+    for (Eigen::Index l = 0; l < k; ++l) {
+      gather_.col(l) = x.col(cols[static_cast<std::size_t>(l)]);
+      gather_.col(k + l) = x_.col(cols[static_cast<std::size_t>(l)]);
     }
-    // Pairs mix as complex numbers do (2 x 2 blocks p I + q J): a general real R would add
-    // the very coupling between a pair and its partner's conjugate that Newton then has to
-    // remove again (measured: first steps of 2.5e-4 inside the clusters, 4e-7 without).
-    if (pairs) {
-      for (Eigen::Index i = 0; i < k; i += 2) {
-        for (Eigen::Index j = 0; j < k; j += 2) {
-          const double p = 0.5 * (r(i, j) + r(i + 1, j + 1));
-          const double q = 0.5 * (r(i, j + 1) - r(i + 1, j));
-          r(i, j) = r(i + 1, j + 1) = p;
-          r(i, j + 1) = q;
-          r(i + 1, j) = -q;
+    gram_.resize(k, 2 * k);
+    small_dgemm('T', 'N', ki, 2 * ki, ri_rows, 1.0, gather_.data(), ri_rows, gather_.data(),
+                ri_rows, 0.0, gram_.data(), ki);
+    MatrixXd r(k, k), ri(k, k);
+    if (member_[static_cast<std::size_t>(cols[0])] != 0) {
+      // Pairs mix as complex numbers do: R complex, in its real form blocks [[p, q], [-q, p]]
+      // (a general real R would add the very coupling between a pair and its partner's
+      // conjugate that Newton then has to remove: measured, first steps of 2.5e-4 inside the
+      // clusters, 4e-7 without). The complex inner products from the real ones of the columns
+      // (u, v): conj(u_a + i v_a) (u_b + i v_b) = u_a u_b + v_a v_b + i (u_a v_b - v_a u_b).
+      const Eigen::Index m = k / 2;
+      MatrixXcd g(m, m), c(m, m);
+      for (Eigen::Index a = 0; a < m; ++a) {
+        for (Eigen::Index b = 0; b < m; ++b) {
+          for (auto [out, off] : {std::pair{&g, Eigen::Index{0}}, std::pair{&c, k}}) {
+            const Eigen::Index ua = 2 * a, va = 2 * a + 1, ub = off + 2 * b, vb = off + 2 * b + 1;
+            (*out)(a, b) = cdouble(gram_(ua, ub) + gram_(va, vb), gram_(ua, vb) - gram_(va, ub));
+          }
         }
       }
-    }
-    MatrixXd ri;
-    if (pairs && k == 4) {
-      // Two pairs (the common cluster): R is a complex 2 x 2 in real form; its inverse in
-      // closed form.
-      const cdouble r00(r(0, 0), r(0, 1)), r01(r(0, 2), r(0, 3)), r10(r(2, 0), r(2, 1)),
-          r11(r(2, 2), r(2, 3));
-      const cdouble det = r00 * r11 - r01 * r10;
-      if (!(std::norm(det) > 0.0)) continue;
-      const cdouble inv[2][2] = {{quotient(r11, det), quotient(-r01, det)},
-                                 {quotient(-r10, det), quotient(r00, det)}};
-      ri.resize(4, 4);
-      for (int i = 0; i < 2; ++i) {
-        for (int j = 0; j < 2; ++j) {
-          ri(2 * i, 2 * j) = ri(2 * i + 1, 2 * j + 1) = inv[i][j].real();
-          ri(2 * i, 2 * j + 1) = inv[i][j].imag();
-          ri(2 * i + 1, 2 * j) = -inv[i][j].imag();
+      MatrixXcd rc, rci;
+      if (m == 2) {  // the common cluster, two near-double pairs: 2 x 2 inverses in closed form
+        auto inverse = [](const MatrixXcd& h) {
+          const cdouble det = h(0, 0) * h(1, 1) - h(0, 1) * h(1, 0);
+          MatrixXcd out(2, 2);
+          out << quotient(h(1, 1), det), quotient(-h(0, 1), det), quotient(-h(1, 0), det),
+              quotient(h(0, 0), det);
+          return out;
+        };
+        rc = inverse(g) * c;
+        rci = inverse(rc);
+      } else {
+        rc = Eigen::PartialPivLU<MatrixXcd>(g).solve(c);
+        rci = Eigen::PartialPivLU<MatrixXcd>(rc).inverse();
+      }
+      if (!rc.allFinite() || !rci.allFinite()) continue;
+      for (Eigen::Index i = 0; i < m; ++i) {
+        for (Eigen::Index j = 0; j < m; ++j) {
+          for (auto [out, z] : {std::pair{&r, rc(i, j)}, std::pair{&ri, rci(i, j)}}) {
+            (*out)(2 * i, 2 * j) = (*out)(2 * i + 1, 2 * j + 1) = z.real();
+            (*out)(2 * i, 2 * j + 1) = z.imag();
+            (*out)(2 * i + 1, 2 * j) = -z.imag();
+          }
         }
       }
     } else {
-      Eigen::PartialPivLU<MatrixXd> lu(r);
-      ri = lu.inverse();
+      r = Eigen::PartialPivLU<MatrixXd>(MatrixXd(gram_.leftCols(k)))
+              .solve(MatrixXd(gram_.rightCols(k)));
+      ri = Eigen::PartialPivLU<MatrixXd>(r).inverse();
+      if (!r.allFinite() || !ri.allFinite()) continue;
     }
-    if (!ri.allFinite()) continue;
-    transform_columns(x_previous_, cols, r);
-    transform_rows(w_previous_, cols, ri);
+    // X_old,C <- X_old,C R from the gathered copy; W_old,C <- R^-1 W_old,C through a copy of
+    // its rows.
+    small_dgemm('N', 'N', ri_rows, ki, ki, 1.0, gather_.data(), ri_rows, r.data(), ki, 0.0,
+                gather_.col(k).data(), ri_rows);
+    for (Eigen::Index l = 0; l < k; ++l)
+      x.col(cols[static_cast<std::size_t>(l)]) = gather_.col(k + l);
+    gram_.resize(k, n);
+    for (Eigen::Index l = 0; l < k; ++l) gram_.row(l) = w.row(cols[static_cast<std::size_t>(l)]);
+    gather_.resize(k, n);
+    small_dgemm('N', 'N', ki, static_cast<int>(n), ki, 1.0, ri.data(), ki, gram_.data(), ki, 0.0,
+                gather_.data(), ki);
+    for (Eigen::Index l = 0; l < k; ++l) w.row(cols[static_cast<std::size_t>(l)]) = gather_.row(l);
   }
 }
 
@@ -555,7 +626,7 @@ void PencilContinuation::measure_residual(double na, double nb) {
 }
 
 ContinuationStatus PencilContinuation::compute(const MatrixXd& a, const MatrixXd& b,
-                                               double extrapolate) {
+                                               double extrapolate, double earlier_step) {
   if (status_ == ContinuationStatus::not_started) {
     throw std::logic_error("PencilContinuation::compute before start()");
   }
@@ -572,9 +643,8 @@ ContinuationStatus PencilContinuation::compute(const MatrixXd& a, const MatrixXd
     x_last_ = x_;
     w_last_ = w_;
     if (extrapolate != 0.0 && have_previous_) {
-      align_previous_clusters(a);
-      x_ += extrapolate * (x_ - x_previous_);
-      w_ += extrapolate * (w_ - w_previous_);
+      align_previous_clusters();
+      predict(extrapolate, earlier_step);
       ok = newton(a, b);
       steps = iterations_;
       // Near a point where two roots meet the trajectory bends faster than a secant follows
@@ -599,11 +669,32 @@ ContinuationStatus PencilContinuation::compute(const MatrixXd& a, const MatrixXd
     return status_;
   }
   normalise_columns();
+  have_earlier_ = have_previous_ && resumed;
+  if (have_earlier_) {
+    x_earlier_.swap(x_previous_);
+    w_earlier_.swap(w_previous_);
+  }
   x_previous_ = x_last_;
   w_previous_ = w_last_;
   have_previous_ = resumed;
   status_ = ContinuationStatus::converged;
   return status_;
+}
+
+// X and W at parameter t = r (the last solution at 0, the previous one at -1, the earlier one
+// at -1 - q) extrapolated through the last two solutions (a secant) or, with q > 0 and an
+// earlier solution held, through all three (a parabola: Lagrange's weights), whose error is
+// third order in the step against the secant's second.
+void PencilContinuation::predict(double r, double q) {
+  if (have_earlier_ && q > 0.0) {
+    const double l0 = (r + 1.0) * (r + 1.0 + q) / (1.0 + q), l1 = -r * (r + 1.0 + q) / q,
+                 l2 = r * (r + 1.0) / ((1.0 + q) * q);
+    x_ = l0 * x_ + l1 * x_previous_ + l2 * x_earlier_;
+    w_ = l0 * w_ + l1 * w_previous_ + l2 * w_earlier_;
+  } else {
+    x_ += r * (x_ - x_previous_);
+    w_ += r * (w_ - w_previous_);
+  }
 }
 
 // Newton steps from the held X and W (see the top of the header); true when every root's

@@ -42,10 +42,14 @@ class PencilContinuation {
   bool start(const RealGeneralizedEigenSolver& qz, const MatrixXd& a);
 
   // Refines the held decomposition for the pencil (a, b), of the order start() was given.
-  // extrapolate != 0: first a secant step from the last two converged solutions, X +=
-  // extrapolate (X - X_previous) (the ratio of this parameter step to the last one; 1 on a
-  // uniform grid). On failure the last converged solution is kept.
-  ContinuationStatus compute(const MatrixXd& a, const MatrixXd& b, double extrapolate = 0.0);
+  // extrapolate != 0: first a prediction from the last converged solutions, extrapolate being
+  // the ratio of this parameter step to the last one (1 on a uniform grid): a secant through
+  // the last two, X += extrapolate (X - X_previous), or with earlier_step > 0 (the ratio of
+  // the step before the last to the last) and three solutions held, a parabola through all
+  // three. If Newton fails from the prediction it starts again from the last solution. On
+  // failure the last converged solution is kept.
+  ContinuationStatus compute(const MatrixXd& a, const MatrixXd& b, double extrapolate = 0.0,
+                             double earlier_step = 0.0);
 
   ContinuationStatus status() const { return status_; }
   int size() const { return static_cast<int>(x_.cols()); }
@@ -82,7 +86,9 @@ class PencilContinuation {
   // false if a pair's block has real eigenvalues; clustered_only: the clusters' blocks only
   bool canonical_blocks(bool clustered_only = false);
   void find_clusters();
-  void align_previous_clusters(const MatrixXd& a);
+  void align_previous_clusters();
+  void align_clusters(MatrixXd& x, MatrixXd& w);
+  void predict(double r, double q);
   bool diagonalise_clusters();
   bool diagonalise_pair_of_pairs(Eigen::Index s0, Eigen::Index s1, const MatrixXcd& h);
   bool diagonalise_real_cluster(const std::vector<Eigen::Index>& members);
@@ -92,8 +98,10 @@ class PencilContinuation {
   void measure_residual(double norm_a, double norm_b);
 
   MatrixXd x_, w_, p_, q_, e_, f_, tmp_;
-  MatrixXd x_last_, w_last_, x_previous_, w_previous_;  // for the secant step
-  bool have_previous_ = false;
+  MatrixXd gather_, gram_;                              // align_clusters' work space
+  MatrixXd x_last_, w_last_, x_previous_, w_previous_;  // for the prediction
+  MatrixXd x_earlier_, w_earlier_;                      // the solution before x_previous_
+  bool have_previous_ = false, have_earlier_ = false;
   bool unseparated_ = false;  // a real cluster left for a later step
   Eigen::PartialPivLU<MatrixXd> lu_;
   std::vector<int> member_;

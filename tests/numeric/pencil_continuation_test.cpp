@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <random>
 
 #include "numeric/state_form.hpp"
@@ -157,6 +158,45 @@ TEST(PencilContinuation, SeparatesNearDoubleRoots) {
     EXPECT_LE(restarts, 3) << "damping " << damping;
     EXPECT_GE(converged, 12) << "damping " << damping;
   }
+}
+
+// The prediction's order, on the twin structure with every root doubled to 1e-12 (as the two
+// trucks double theirs): each pair of roots is a cluster whose basis diagonalise_clusters()
+// chooses anew at every step. A parabola through the last three solutions, the clusters
+// aligned by least squares, leaves Newton so little to do that one step reaches the residual
+// tolerance where the secant needs two. Without the alignment the parabola fails that.
+TEST(PencilContinuation, AParabolaThroughThreeSolutionsSavesNewtonSteps) {
+  std::mt19937 rng(14);
+  MatrixXd m1, c1, k1;
+  structure(5, rng, m1, c1, k1);
+  auto twin = [](const MatrixXd& x) {
+    MatrixXd y = MatrixXd::Zero(10, 10);
+    y.topLeftCorner(5, 5) = x;
+    y.bottomRightCorner(5, 5) = x;
+    return y;
+  };
+  MatrixXd k = twin(k1);
+  k(0, 5) = k(5, 0) = 1e-12 * k1(0, 0);
+  const MatrixXd m = twin(m1), c = twin(c1), dc = 0.001 * twin(c1);
+  int steps[2] = {0, 0};
+  for (const int parabola : {0, 1}) {
+    PencilContinuation cont = started(state_pencil(m, c, k));
+    for (int step = 1; step <= 30; ++step) {
+      const Pencil p = state_pencil(m, c + step * dc, k);
+      ASSERT_EQ(cont.compute(p.a, p.b, step > 1 ? 1.0 : 0.0, parabola ? 1.0 : 0.0),
+                ContinuationStatus::converged)
+          << "parabola " << parabola << " step " << step;
+      EXPECT_LT(worst_root_error(cont.eigenvalues(), qz_roots(p)), 1e-9);
+      if (step > 3) steps[parabola] += cont.iterations();
+      if (parabola && step > 3) {
+        EXPECT_LE(cont.iterations(), 2) << "step " << step;
+      }
+    }
+  }
+  EXPECT_LT(steps[1], steps[0]);
+  std::printf("Newton steps after the third: secant %d, parabola %d\n", steps[0], steps[1]);
+  RecordProperty("secant_steps", steps[0]);
+  RecordProperty("parabola_steps", steps[1]);
 }
 
 // A change of coordinates between two pencils (what a new component basis does to the
