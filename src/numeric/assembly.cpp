@@ -18,9 +18,11 @@ std::optional<MatrixXd> real_mode_basis(const ComponentData& c) {
   for (int j = 0; j < m; ++j) {
     if (done[static_cast<std::size_t>(j)]) continue;
     const cdouble lj = c.eigenvalues[static_cast<std::size_t>(j)];
-    const double scale = psi.col(j).cwiseAbs().maxCoeff();
+    // Squared moduli: the same tests without a hypot per component (the sweep reads every
+    // truck basis through here at every speed).
+    const double scale2 = psi.col(j).cwiseAbs2().maxCoeff();
     if (lj.imag() == 0.0) {
-      if (psi.col(j).imag().cwiseAbs().maxCoeff() > 1e-14 * scale) return std::nullopt;
+      if (psi.col(j).imag().cwiseAbs2().maxCoeff() > 1e-28 * scale2) return std::nullopt;
       basis.col(j) = psi.col(j).real();
       done[static_cast<std::size_t>(j)] = true;
       continue;
@@ -31,7 +33,7 @@ std::optional<MatrixXd> real_mode_basis(const ComponentData& c) {
           c.eigenvalues[static_cast<std::size_t>(p)] != std::conj(lj)) {
         continue;
       }
-      if ((psi.col(p) - psi.col(j).conjugate()).cwiseAbs().maxCoeff() <= 1e-13 * scale) {
+      if ((psi.col(p) - psi.col(j).conjugate()).cwiseAbs2().maxCoeff() <= 1e-26 * scale2) {
         partner = p;
       }
     }

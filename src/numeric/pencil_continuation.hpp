@@ -1,8 +1,9 @@
 // Device: the complete eigendecomposition of a real pencil (lambda A + B) x = 0 carried over
 // to a nearby pencil by Newton's method, in place of a new QZ. A speed sweep changes its
 // pencil a little from one speed to the next; QZ (dggev) costs some 60 n^3 flops of
-// rotations at any distance, while each Newton step here is six n x n matrix products, and
-// two to four steps reach rounding level from the previous speed's solution.
+// rotations at any distance, while each Newton step here is seven n x n matrix products, and
+// from a prediction through the last solutions (a parabola through three on a sweep's grid)
+// one or two steps reach rounding level.
 //
 // What it holds: X (right eigenvectors, LAPACK's real packing: a conjugate pair lambda =
 // alpha + i beta, beta > 0, as columns (u, v) with x = u + i v; the pair's second member is
