@@ -118,6 +118,14 @@ TEST(PencilContinuation, EigenvectorsSatisfyThePencil) {
   }
 }
 
+// x twice on the diagonal: two identical structures, uncoupled until a test couples them.
+MatrixXd twin(const MatrixXd& x) {
+  MatrixXd y = MatrixXd::Zero(2 * x.rows(), 2 * x.cols());
+  y.topLeftCorner(x.rows(), x.cols()) = x;
+  y.bottomRightCorner(x.rows(), x.cols()) = x;
+  return y;
+}
+
 // Two identical structures, coupled by a hair (two identical trucks under one body): every
 // root is doubled to 1e-10. Newton alone would divide rounding by that gap; the clusters are
 // separated exactly, and the roots are QZ's. With damping heavy enough for real roots too
@@ -128,12 +136,6 @@ TEST(PencilContinuation, SeparatesNearDoubleRoots) {
     MatrixXd m1, c1, k1;
     structure(5, rng, m1, c1, k1);
     c1 *= damping;
-    auto twin = [](const MatrixXd& x) {
-      MatrixXd y = MatrixXd::Zero(10, 10);
-      y.topLeftCorner(5, 5) = x;
-      y.bottomRightCorner(5, 5) = x;
-      return y;
-    };
     MatrixXd k = twin(k1);
     k(0, 5) = k(5, 0) = 1e-10 * k1(0, 0);
     const MatrixXd m = twin(m1), c = twin(c1), dc = 0.003 * twin(c1);
@@ -169,12 +171,6 @@ TEST(PencilContinuation, AParabolaThroughThreeSolutionsSavesNewtonSteps) {
   std::mt19937 rng(14);
   MatrixXd m1, c1, k1;
   structure(5, rng, m1, c1, k1);
-  auto twin = [](const MatrixXd& x) {
-    MatrixXd y = MatrixXd::Zero(10, 10);
-    y.topLeftCorner(5, 5) = x;
-    y.bottomRightCorner(5, 5) = x;
-    return y;
-  };
   MatrixXd k = twin(k1);
   k(0, 5) = k(5, 0) = 1e-12 * k1(0, 0);
   const MatrixXd m = twin(m1), c = twin(c1), dc = 0.001 * twin(c1);
