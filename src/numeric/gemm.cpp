@@ -199,8 +199,7 @@ void multiply_into(const MatrixXd& a, const MatrixXd& b, MatrixXd& c, double alp
   if (!prepare_output(c, a.rows(), b.cols(), a.cols(), beta)) return;
   const int m = static_cast<int>(a.rows()), n = static_cast<int>(b.cols()),
             k = static_cast<int>(a.cols());
-  if (small_product('N', 'N', m, n, k, alpha, a.data(), m, b.data(), k, beta, c.data(), m)) return;
-  dgemm_("N", "N", &m, &n, &k, &alpha, a.data(), &m, b.data(), &k, &beta, c.data(), &m, 1, 1);
+  small_dgemm('N', 'N', m, n, k, alpha, a.data(), m, b.data(), k, beta, c.data(), m);
 }
 
 void dgemm(char op_a, char op_b, int m, int n, int k, double alpha, const double* a, int lda,
@@ -212,14 +211,8 @@ void dgemm(char op_a, char op_b, int m, int n, int k, double alpha, const double
 void small_dgemm(char op_a, char op_b, int m, int n, int k, double alpha, const double* a, int lda,
                  const double* b, int ldb, double beta, double* c, int ldc) {
   if (m == 0 || n == 0) return;
-  if (k == 0) {  // C = beta C, as BLAS leaves it
-    for (int j = 0; j < n; ++j)
-      for (int i = 0; i < m; ++i) {
-        double& x = c[static_cast<std::ptrdiff_t>(j) * ldc + i];
-        x = beta == 0.0 ? 0.0 : beta * x;
-      }
-    return;
-  }
+  // k = 0 needs no case of its own: the kernel's sums are then zero, so C = beta C (C not read
+  // when beta = 0), as BLAS leaves it.
   if (small_product(op_a, op_b, m, n, k, alpha, a, lda, b, ldb, beta, c, ldc)) return;
   dgemm_(&op_a, &op_b, &m, &n, &k, &alpha, a, &lda, b, &ldb, &beta, c, &ldc, 1, 1);
 }
@@ -230,8 +223,7 @@ void multiply_transposed_into(const MatrixXd& a, const MatrixXd& b, MatrixXd& c,
   if (!prepare_output(c, a.cols(), b.cols(), a.rows(), beta)) return;
   const int m = static_cast<int>(a.cols()), n = static_cast<int>(b.cols()),
             k = static_cast<int>(a.rows());
-  if (small_product('T', 'N', m, n, k, alpha, a.data(), k, b.data(), k, beta, c.data(), m)) return;
-  dgemm_("T", "N", &m, &n, &k, &alpha, a.data(), &k, b.data(), &k, &beta, c.data(), &m, 1, 1);
+  small_dgemm('T', 'N', m, n, k, alpha, a.data(), k, b.data(), k, beta, c.data(), m);
 }
 
 MatrixXcd product(const MatrixXcd& a, const MatrixXcd& b) {

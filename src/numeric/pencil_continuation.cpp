@@ -107,6 +107,28 @@ inline cdouble quotient(cdouble a, cdouble b) {
                  (a.imag() * b.real() - a.real() * b.imag()) * d);
 }
 
+// A complex k x k matrix acting on pairs' columns (u, v) as complex numbers do, in its real
+// form: blocks [[re, im], [-im, re]] (t sized 2k x 2k by the caller).
+template <class Z, class T>
+void write_real_form(const Z& z, T& t) {
+  for (Eigen::Index i = 0; i < z.rows(); ++i) {
+    for (Eigen::Index m = 0; m < z.cols(); ++m) {
+      t(2 * i, 2 * m) = t(2 * i + 1, 2 * m + 1) = z(i, m).real();
+      t(2 * i, 2 * m + 1) = z(i, m).imag();
+      t(2 * i + 1, 2 * m) = -z(i, m).imag();
+    }
+  }
+}
+
+// The inverse of a complex 2 x 2 in closed form (no pivoting: the callers check the result).
+Eigen::Matrix2cd inverse_2x2(const Eigen::Matrix2cd& h) {
+  const cdouble det = h(0, 0) * h(1, 1) - h(0, 1) * h(1, 0);
+  Eigen::Matrix2cd out;
+  out << quotient(h(1, 1), det), quotient(-h(0, 1), det), quotient(-h(1, 0), det),
+      quotient(h(0, 0), det);
+  return out;
+}
+
 }  // namespace
 
 const char* to_string(ContinuationStatus s) {
@@ -308,18 +330,9 @@ bool PencilContinuation::diagonalise_clusters() {
     Eigen::FullPivLU<MatrixXcd> lu(c);
     if (!lu.isInvertible() || !(lu.rcond() > 1e-12)) return false;
     const MatrixXcd ci = lu.inverse();
-    auto real_form = [k](const MatrixXcd& z) {
-      MatrixXd t(2 * k, 2 * k);
-      for (Eigen::Index i = 0; i < k; ++i) {
-        for (Eigen::Index m = 0; m < k; ++m) {
-          t(2 * i, 2 * m) = t(2 * i + 1, 2 * m + 1) = z(i, m).real();
-          t(2 * i, 2 * m + 1) = z(i, m).imag();
-          t(2 * i + 1, 2 * m) = -z(i, m).imag();
-        }
-      }
-      return t;
-    };
-    const MatrixXd t = real_form(c), ti = real_form(ci);
+    MatrixXd t(2 * k, 2 * k), ti(2 * k, 2 * k);
+    write_real_form(c, t);
+    write_real_form(ci, ti);
     std::vector<Eigen::Index> cols;
     for (const Eigen::Index s : members) cols.insert(cols.end(), {s, s + 1});
     for (MatrixXd* m : {&x_, &e_}) transform_columns(*m, cols, t);
@@ -352,22 +365,9 @@ bool PencilContinuation::diagonalise_pair_of_pairs(Eigen::Index s0, Eigen::Index
   const cdouble det = c(0, 0) * c(1, 1) - c(0, 1) * c(1, 0);
   const double size = std::sqrt(c.squaredNorm());
   if (!(std::norm(det) > 1e-24 * size * size * size * size)) return false;
-  Eigen::Matrix2cd ci;
-  ci << c(1, 1), -c(0, 1), -c(1, 0), c(0, 0);
-  for (int i = 0; i < 2; ++i)
-    for (int j = 0; j < 2; ++j) ci(i, j) = quotient(ci(i, j), det);
-  auto real_form = [](const Eigen::Matrix2cd& z) {
-    Eigen::Matrix4d t;
-    for (int i = 0; i < 2; ++i) {
-      for (int m = 0; m < 2; ++m) {
-        t(2 * i, 2 * m) = t(2 * i + 1, 2 * m + 1) = z(i, m).real();
-        t(2 * i, 2 * m + 1) = z(i, m).imag();
-        t(2 * i + 1, 2 * m) = -z(i, m).imag();
-      }
-    }
-    return t;
-  };
-  const Eigen::Matrix4d t = real_form(c), ti = real_form(ci);
+  Eigen::Matrix4d t, ti;
+  write_real_form(c, t);
+  write_real_form(inverse_2x2(c), ti);
   const Eigen::Index cols[4] = {s0, s0 + 1, s1, s1 + 1};
   for (MatrixXd* m : {&x_, &e_}) {
     for (Eigen::Index r = 0; r < m->rows(); ++r) {
@@ -497,29 +497,15 @@ void PencilContinuation::align_clusters(MatrixXd& x, MatrixXd& w) {
       }
       MatrixXcd rc, rci;
       if (m == 2) {  // the common cluster, two near-double pairs: 2 x 2 inverses in closed form
-        auto inverse = [](const MatrixXcd& h) {
-          const cdouble det = h(0, 0) * h(1, 1) - h(0, 1) * h(1, 0);
-          MatrixXcd out(2, 2);
-          out << quotient(h(1, 1), det), quotient(-h(0, 1), det), quotient(-h(1, 0), det),
-              quotient(h(0, 0), det);
-          return out;
-        };
-        rc = inverse(g) * c;
-        rci = inverse(rc);
+        rc = inverse_2x2(g) * c;
+        rci = inverse_2x2(rc);
       } else {
         rc = Eigen::PartialPivLU<MatrixXcd>(g).solve(c);
         rci = Eigen::PartialPivLU<MatrixXcd>(rc).inverse();
       }
       if (!rc.allFinite() || !rci.allFinite()) continue;
-      for (Eigen::Index i = 0; i < m; ++i) {
-        for (Eigen::Index j = 0; j < m; ++j) {
-          for (auto [out, z] : {std::pair{&r, rc(i, j)}, std::pair{&ri, rci(i, j)}}) {
-            (*out)(2 * i, 2 * j) = (*out)(2 * i + 1, 2 * j + 1) = z.real();
-            (*out)(2 * i, 2 * j + 1) = z.imag();
-            (*out)(2 * i + 1, 2 * j) = -z.imag();
-          }
-        }
-      }
+      write_real_form(rc, r);
+      write_real_form(rci, ri);
     } else {
       r = Eigen::PartialPivLU<MatrixXd>(MatrixXd(gram_.leftCols(k)))
               .solve(MatrixXd(gram_.rightCols(k)));
@@ -634,7 +620,7 @@ ContinuationStatus PencilContinuation::compute(const MatrixXd& a, const MatrixXd
   if (a.rows() != n || a.cols() != n || b.rows() != n || b.cols() != n) {
     throw std::invalid_argument("PencilContinuation::compute: pencil of another order");
   }
-  // The solution held is the last converged one; with a previous one too, a secant step.
+  // The solution held is the last converged one; with older ones too, a prediction.
   const bool resumed = status_ == ContinuationStatus::converged;
   status_ = ContinuationStatus::not_converged;
   bool ok = false;
