@@ -32,4 +32,15 @@ void small_dgemm(char op_a, char op_b, int m, int n, int k, double alpha, const 
 void multiply_transposed_into(const MatrixXd& a, const MatrixXd& b, MatrixXd& c, double alpha = 1.0,
                               double beta = 0.0);
 
+// The kernels behind small_dgemm: AVX2 + FMA, or AVX-512 where the CPU has it (the best one is
+// chosen once, at the first product). Both sum every element in the same order, so they give
+// the same bits; small_dgemm_by runs a named one (false, C untouched, when this CPU lacks it
+// or a dimension is over 64), for the tests that hold them to that.
+enum class SmallKernel { none, avx2, avx512 };
+bool small_kernel_available(SmallKernel kernel);
+SmallKernel best_small_kernel();
+bool small_dgemm_by(SmallKernel kernel, char op_a, char op_b, int m, int n, int k, double alpha,
+                    const double* a, int lda, const double* b, int ldb, double beta, double* c,
+                    int ldc);
+
 }  // namespace dynalist::numeric

@@ -1,12 +1,13 @@
 // multiply_into (its own small kernel up to 64, BLAS beyond) and multiply_transposed_into
 // against Eigen's products: every shape from 1 to 37 and a few beyond the kernel's limit,
 // alpha and beta cases, and beta = 0 not reading C (as BLAS does not); small_dgemm's
-// transposes and leading dimensions.
+// transposes and leading dimensions; the AVX2 and AVX-512 kernels bit for bit alike.
 #include "numeric/gemm.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <random>
 
@@ -111,6 +112,46 @@ TEST(Gemm, SmallDgemmEveryOpOnBlocks) {
   EXPECT_EQ(c, MatrixXd::Constant(4, 4, 1.5));
   small_dgemm('N', 'N', 4, 4, 0, 1.0, nullptr, 4, nullptr, 1, 0.0, c.data(), 4);
   EXPECT_EQ(c, MatrixXd::Zero(4, 4));
+}
+
+// The two kernels sum every element in one order, so the CPU a sweep runs on changes no bit:
+// every shape up to the limit in rows (each register tail and panel boundary), the column
+// remainders of both kernels, blocks in larger storage (the rows around C untouched), beta 0
+// over NaN and beta != 0. Needs a CPU with AVX-512 (this team's machine has it).
+TEST(Gemm, Avx512KernelGivesTheAvx2KernelsBits) {
+  if (!small_kernel_available(SmallKernel::avx512) || !small_kernel_available(SmallKernel::avx2)) {
+    GTEST_SKIP() << "this CPU lacks AVX-512 or AVX2";
+  }
+  std::mt19937 rng(9);
+  auto same_bits = [](const MatrixXd& x, const MatrixXd& y) {
+    return x.size() == y.size() &&
+           std::memcmp(x.data(), y.data(), sizeof(double) * static_cast<std::size_t>(x.size())) ==
+               0;
+  };
+  for (int m = 1; m <= 64; ++m) {
+    for (int n : {1, 2, 3, 4, 5, 6, 7, 11, 12, 13, 28, 64}) {
+      for (int k : {0, 1, 3, 12, 28, 64}) {
+        for (const double beta : {0.0, 0.75}) {
+          const MatrixXd a = random_matrix(rng, m + 3, k), b = random_matrix(rng, k + 1, n);
+          MatrixXd c0 = random_matrix(rng, m + 2, n);
+          if (beta == 0.0)
+            c0.middleRows(1, m).setConstant(std::numeric_limits<double>::quiet_NaN());
+          MatrixXd c2 = c0, c5 = c0;
+          ASSERT_TRUE(small_dgemm_by(SmallKernel::avx2, 'N', 'N', m, n, k, -1.25, a.data() + 2,
+                                     m + 3, b.data() + 1, k + 1, beta, c2.data() + 1, m + 2));
+          ASSERT_TRUE(small_dgemm_by(SmallKernel::avx512, 'N', 'N', m, n, k, -1.25, a.data() + 2,
+                                     m + 3, b.data() + 1, k + 1, beta, c5.data() + 1, m + 2));
+          EXPECT_TRUE(same_bits(c2, c5))
+              << "m=" << m << " n=" << n << " k=" << k << " beta=" << beta;
+          EXPECT_TRUE(c5.middleRows(1, m).allFinite()) << "m=" << m << " n=" << n << " k=" << k;
+          EXPECT_TRUE(same_bits(MatrixXd(c5.row(0)), MatrixXd(c0.row(0))));
+          EXPECT_TRUE(same_bits(MatrixXd(c5.bottomRows(1)), MatrixXd(c0.bottomRows(1))));
+        }
+      }
+    }
+  }
+  EXPECT_FALSE(small_dgemm_by(SmallKernel::avx512, 'N', 'N', 65, 1, 1, 1.0, nullptr, 65, nullptr, 1,
+                              0.0, nullptr, 65));
 }
 
 }  // namespace
