@@ -21,6 +21,53 @@ using numeric::MatrixXd;
 using numeric::VectorXcd;
 using numeric::VectorXd;
 
+namespace {
+
+// Column j of a packed real eigenvector block as the complex vector it stands for (member as
+// RealGeneralizedEigenSolver::pair_member; j the pair's first column for a pair).
+cdouble packed_entry(const MatrixXd& x, Eigen::Index r, Eigen::Index j, int member) {
+  return member == 0 ? cdouble(x(r, j), 0.0) : cdouble(x(r, j), x(r, j + 1));
+}
+
+// A root's shape on the spatial coordinates, as segment 3 rebuilds and normalises it
+// (numeric::rebuild, numeric::normalised): the velocity half's rows, or the displacement
+// half's where those are zero, scaled to 1 on the first component of largest modulus. The
+// rebuild's division by lambda is left out, since the normalisation cancels it, and the
+// scaling is one reciprocal of the pivot: a complex division per component was a few per cent
+// of the sweep. Equal to the segments' shape to rounding (the sweep-against-QZ tests).
+std::vector<cdouble> mode_shape(const MatrixXd& upper, const MatrixXd& lower, Eigen::Index j,
+                                int member, int& dominant) {
+  const Eigen::Index n = upper.rows();
+  bool upper_zero = true;
+  for (Eigen::Index r = 0; r < n && upper_zero; ++r)
+    upper_zero = packed_entry(upper, r, j, member) == cdouble(0.0);
+  const MatrixXd& half = upper_zero ? lower : upper;
+  std::vector<cdouble> out(static_cast<std::size_t>(n));
+  for (Eigen::Index r = 0; r < n; ++r)
+    out[static_cast<std::size_t>(r)] = packed_entry(half, r, j, member);
+  std::vector<double> squares(out.size());
+  double largest = 0.0;
+  for (std::size_t r = 0; r < out.size(); ++r)
+    largest = std::max(largest, squares[r] = std::norm(out[r]));
+  // As numeric::normalised: hypot only for the candidates within 1e-12 of the largest square.
+  const bool squares_exact = largest > 1e-290 && largest < 1e290;
+  std::size_t at = 0;
+  double best = -1.0;
+  for (std::size_t r = 0; r < out.size(); ++r) {
+    if (squares_exact && !(squares[r] >= largest * (1.0 - 1e-12))) continue;
+    if (std::abs(out[r]) > best) best = std::abs(out[r]), at = r;
+  }
+  dominant = static_cast<int>(at);
+  if (best > 0.0) {
+    const cdouble inverse = 1.0 / out[at];
+    for (auto& x : out) x *= inverse;
+    out[at] = cdouble(1.0, 0.0);
+  }
+  return out;
+}
+
+}  // namespace
+
 struct ContinuedSolver::State {
   // The truck's modes are not only roots: with --keep N they are the very basis of the
   // synthesis, so their errors reach the system's roots undamped. Its pencil is not
@@ -152,7 +199,6 @@ std::optional<std::vector<ModeSample>> ContinuedSolver::State::solve(double spee
   numeric::multiply_into(plan->upper_map(), v, upper);
   numeric::multiply_into(plan->lower_map(), v, lower);
   const VectorXcd& values = system.eigenvalues();
-  const double largest = values.cwiseAbs().maxCoeff();
   std::vector<ModeSample> modes;
   std::vector<cdouble> lambdas;
   for (int j = 0; j < system.size(); ++j) {
@@ -160,11 +206,7 @@ std::optional<std::vector<ModeSample>> ContinuedSolver::State::solve(double spee
     if (member < 0) continue;
     ModeSample m;
     m.lambda = member == 0 ? cdouble(values(j).real(), 0.0) : values(j);
-    const bool zero = std::abs(m.lambda) <= 1e-10 * largest;
-    m.shape = numeric::normalised(
-        numeric::rebuild(numeric::packed_column(upper, j, member),
-                         numeric::packed_column(lower, j, member), m.lambda, zero, true),
-        m.dominant);
+    m.shape = mode_shape(upper, lower, j, member, m.dominant);
     lambdas.push_back(m.lambda);
     modes.push_back(std::move(m));
   }

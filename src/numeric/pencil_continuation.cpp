@@ -456,6 +456,65 @@ void PencilContinuation::align_previous_clusters() {
   if (have_earlier_) align_clusters(x_earlier_, w_earlier_);
 }
 
+namespace {
+
+// The common cluster, two near-double pairs (the same mode of two identical trucks), as
+// align_clusters() does it but with every small matrix on the stack: its general path costs a
+// dozen heap blocks per cluster, and this runs for six clusters and two older solutions at
+// every speed (measured: a tenth of the sweep).
+void align_pair_of_pairs(MatrixXd& x, MatrixXd& w, const MatrixXd& last,
+                         const Eigen::Index (&c)[4]) {
+  const Eigen::Index rows = x.rows(), n = x.cols();
+  // gram(i, j) = old_i . old_j, cross(i, j) = old_i . last_j over the cluster's four columns.
+  double gram[4][4] = {}, cross[4][4] = {};
+  const double* o[4] = {x.col(c[0]).data(), x.col(c[1]).data(), x.col(c[2]).data(),
+                        x.col(c[3]).data()};
+  const double* l[4] = {last.col(c[0]).data(), last.col(c[1]).data(), last.col(c[2]).data(),
+                        last.col(c[3]).data()};
+  for (Eigen::Index r = 0; r < rows; ++r) {
+    const double ov[4] = {o[0][r], o[1][r], o[2][r], o[3][r]};
+    const double lv[4] = {l[0][r], l[1][r], l[2][r], l[3][r]};
+    for (int i = 0; i < 4; ++i) {
+      for (int j = 0; j < 4; ++j) {
+        gram[i][j] += ov[i] * ov[j];
+        cross[i][j] += ov[i] * lv[j];
+      }
+    }
+  }
+  // The complex inner products of the pairs' columns (u, v), as in align_clusters().
+  auto complex_product = [](const double(&m)[4][4], int a, int b) {
+    return cdouble(m[2 * a][2 * b] + m[2 * a + 1][2 * b + 1],
+                   m[2 * a][2 * b + 1] - m[2 * a + 1][2 * b]);
+  };
+  Eigen::Matrix2cd g, cr;
+  for (int a = 0; a < 2; ++a) {
+    for (int b = 0; b < 2; ++b) {
+      g(a, b) = complex_product(gram, a, b);
+      cr(a, b) = complex_product(cross, a, b);
+    }
+  }
+  const Eigen::Matrix2cd rc = inverse_2x2(g) * cr;
+  const Eigen::Matrix2cd rci = inverse_2x2(rc);
+  if (!rc.allFinite() || !rci.allFinite()) return;
+  Eigen::Matrix4d t, ti;
+  write_real_form(rc, t);
+  write_real_form(rci, ti);
+  double* xc[4] = {x.col(c[0]).data(), x.col(c[1]).data(), x.col(c[2]).data(), x.col(c[3]).data()};
+  for (Eigen::Index r = 0; r < rows; ++r) {  // X_old,C <- X_old,C R
+    const double v[4] = {xc[0][r], xc[1][r], xc[2][r], xc[3][r]};
+    for (int j = 0; j < 4; ++j)
+      xc[j][r] = v[0] * t(0, j) + v[1] * t(1, j) + v[2] * t(2, j) + v[3] * t(3, j);
+  }
+  for (Eigen::Index col = 0; col < n; ++col) {  // W_old,C <- R^-1 W_old,C
+    double* wc = w.col(col).data();
+    const double v[4] = {wc[c[0]], wc[c[1]], wc[c[2]], wc[c[3]]};
+    for (int i = 0; i < 4; ++i)
+      wc[c[i]] = ti(i, 0) * v[0] + ti(i, 1) * v[1] + ti(i, 2) * v[2] + ti(i, 3) * v[3];
+  }
+}
+
+}  // namespace
+
 void PencilContinuation::align_clusters(MatrixXd& x, MatrixXd& w) {
   const Eigen::Index rows = x.rows(), n = x.cols();
   std::vector<Eigen::Index> cols;
@@ -467,6 +526,11 @@ void PencilContinuation::align_clusters(MatrixXd& x, MatrixXd& w) {
       if (member_[static_cast<std::size_t>(s)] != 0) cols.push_back(s + 1);
     }
     const auto k = static_cast<Eigen::Index>(cols.size());
+    if (k == 4 && member_[static_cast<std::size_t>(cols[0])] != 0) {
+      const Eigen::Index c[4] = {cols[0], cols[1], cols[2], cols[3]};
+      align_pair_of_pairs(x, w, x_, c);
+      continue;
+    }
     const int ki = static_cast<int>(k), ri_rows = static_cast<int>(rows);
     // The cluster's old and last columns side by side, then M = old^T [old last] (k x 2k) in
     // one small product: every inner product the least-squares fit needs.

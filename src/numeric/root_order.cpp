@@ -26,12 +26,43 @@ std::vector<int> identity(std::size_t n) {
 
 }  // namespace
 
-double modulus_key(cdouble z) {
+double formatted_modulus_key(cdouble z) {
   const double m = std::abs(z);
   if (!std::isfinite(m) || m == 0.0) return m;
   char buf[40];
   std::snprintf(buf, sizeof buf, "%.9e", m);
   return std::strtod(buf, nullptr);
+}
+
+// The same number without formatting (the sweep orders its twin trucks' near-double roots at
+// every speed, and a snprintf and strtod per root were a few per cent of it). The key is the
+// real number K 10^(e-9), K the ten-digit integer nearest m 10^(9-e); strtod returns the double
+// nearest that number, and so does one multiplication or division of the exact K by the exact
+// power of ten (10^p is exact up to p = 22). K is read off q, m 10^(9-e) rounded once: since
+// K + 1/2 is a double (q < 2^34) and rounding is monotone, q lies on the same side of every
+// half as the exact product, or on it. Only q exactly on a half leaves the side (and a decimal
+// tie's even rule) open; there, and outside the powers' exact range, the formatted key decides.
+double modulus_key(cdouble z) {
+  const double m = std::abs(z);
+  if (!std::isfinite(m) || m == 0.0) return m;
+  static constexpr double power[23] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                       1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
+                                       1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+  int e = static_cast<int>(std::floor(std::log10(m)));
+  auto scaled = [&](int ex) {  // m 10^(9 - ex), one rounding
+    const int p = 9 - ex;
+    return p >= 0 ? m * power[p] : m / power[-p];
+  };
+  if (e < -13 || e > 31) return formatted_modulus_key(z);
+  double q = scaled(e);
+  if (q < 1e9 && e > -13) q = scaled(--e);
+  if (q >= 1e10 && e < 31) q = scaled(++e);
+  const double k = std::nearbyint(q);
+  if (!(q >= 1e9 && q < 1e10) || q - std::trunc(q) == 0.5) {
+    return formatted_modulus_key(z);
+  }
+  const int p = e - 9;
+  return p >= 0 ? k * power[p] : k / power[-p];
 }
 
 std::vector<int> mode_order(const std::vector<cdouble>& roots) {

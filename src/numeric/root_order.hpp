@@ -21,7 +21,10 @@ std::vector<int> print_order(const std::vector<cdouble>& roots);
 // Sorts in place into print order.
 void sort_print_order(std::vector<cdouble>& roots);
 
-// |z| rounded to 10 significant digits (the print-order key).
+// |z| rounded to 10 significant digits (the print-order key): the double strtod gives for
+// |z| printed "%.9e", which formatted_modulus_key computes so; modulus_key without formatting
+// wherever the rounding is certain (the two agree on every double: tested).
 double modulus_key(cdouble z);
+double formatted_modulus_key(cdouble z);
 
 }  // namespace dynalist::numeric

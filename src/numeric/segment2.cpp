@@ -49,13 +49,16 @@ std::vector<ComponentData> edit_modes(const std::vector<ComponentData>& file,
     std::vector<bool> seen(static_cast<std::size_t>(have) + 1, false);
     for (int k = 0; k < keep; ++k) {
       const int m = modes[static_cast<std::size_t>(k)];
-      const std::string what =
-          "MODES(" + std::to_string(k + 1) + "," + std::to_string(col) + ") = " + std::to_string(m);
+      // Formatted only for an error: a speed sweep edits the truck's modes at every speed.
+      auto what = [&] {
+        return "MODES(" + std::to_string(k + 1) + "," + std::to_string(col) +
+               ") = " + std::to_string(m);
+      };
       if (m < 1 || m > have) {
-        sink.error(origins.of("MODES", k + 1, col), what + ": " + component_label(file[i], i) +
+        sink.error(origins.of("MODES", k + 1, col), what() + ": " + component_label(file[i], i) +
                                                         " has modes 1 to " + std::to_string(have));
       } else if (seen[static_cast<std::size_t>(m)]) {
-        sink.error(origins.of("MODES", k + 1, col), what + ": mode repeated");
+        sink.error(origins.of("MODES", k + 1, col), what() + ": mode repeated");
       } else {
         seen[static_cast<std::size_t>(m)] = true;
       }

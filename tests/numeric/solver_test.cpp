@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <complex>
+#include <cstring>
 #include <random>
 #include <stdexcept>
 
@@ -100,6 +101,42 @@ TEST(RootOrder, PrintOrderDescendingByTenDigitModulus) {
   sort_print_order(sorted);
   EXPECT_EQ(sorted[0], cdouble(-30, 40));
   EXPECT_EQ(sorted[1], cdouble(-3, -4));
+}
+
+// modulus_key without formatting against the formatted key: random moduli over the whole
+// exponent range, every power of ten and its neighbours, and ten-digit decimals at and a few
+// ulps around their rounding halves (where the fast key must defer to the formatted one).
+TEST(RootOrder, ModulusKeyEqualsTheFormattedKey) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> exponent(-20.0, 35.0), angle(-3.14159, 3.14159);
+  std::uniform_int_distribution<long long> digits(1000000000LL, 9999999999LL);
+  std::uniform_int_distribution<int> ulps(-4, 4);
+  auto check = [](double m, double phase) {
+    const cdouble z = std::polar(m, phase);
+    const double fast = modulus_key(z), formatted = formatted_modulus_key(z);
+    ASSERT_EQ(std::memcmp(&fast, &formatted, sizeof fast), 0)
+        << std::hexfloat << m << " fast " << fast << " formatted " << formatted;
+  };
+  for (int i = 0; i < 200000; ++i) check(std::pow(10.0, exponent(rng)), angle(rng));
+  for (int p = -16; p <= 33; ++p) {
+    const double t = std::pow(10.0, p);
+    for (double m = t, d = 0; d < 5; ++d) {
+      check(m, 0.0);
+      m = std::nextafter(m, 0.0);
+    }
+    for (double m = t, d = 0; d < 5; ++d) {
+      check(m, 1.0);
+      m = std::nextafter(m, INFINITY);
+    }
+  }
+  for (int i = 0; i < 100000; ++i) {
+    // K.5 x 10^p: a decimal half at the eleventh digit, then a few ulps either side.
+    const int p = static_cast<int>(exponent(rng) * 0.5);
+    double m = (static_cast<double>(digits(rng)) + 0.5) * std::pow(10.0, p - 9);
+    for (int u = ulps(rng); u != 0; u += u > 0 ? -1 : 1)
+      m = std::nextafter(m, u > 0 ? INFINITY : 0.0);
+    check(m, 0.0);
+  }
 }
 
 // print_order formats keys only for runs of close moduli: it must give the order of a plain
