@@ -216,44 +216,106 @@ void PencilContinuation::change_coordinates(Eigen::Index first, const MatrixXd& 
 }
 
 // Brings every diagonal block of E back to canonical form by a change of the block's
-// columns (T: X <- X T, W <- T^-1 W, E <- T^-1 E T) and reads the eigenvalues off.
+// columns (T: X <- X T, W <- T^-1 W, E <- T^-1 E T) and reads the eigenvalues off. A pair
+// whose block has come to have real eigenvalues is split into two real roots (split_pair).
 bool PencilContinuation::canonical_blocks(bool clustered_only) {
-  const Eigen::Index n = x_.cols();
-  values_.resize(n);
-  for (const Eigen::Index s : block_) {
+  values_.resize(x_.cols());
+  scratch_blocks_ = block_;  // split_pair() inserts into block_
+  for (const Eigen::Index s : scratch_blocks_) {
     if (clustered_only && cluster_[static_cast<std::size_t>(s)] < 0) continue;
     if (member_[static_cast<std::size_t>(s)] == 0) {
       values_(s) = cdouble(e_(s, s), 0.0);
       continue;
     }
-    const double g00 = e_(s, s), g01 = e_(s, s + 1), g10 = e_(s + 1, s), g11 = e_(s + 1, s + 1);
-    const double alpha = 0.5 * (g00 + g11), d = 0.5 * (g00 - g11);
-    const double beta2 = -(d * d + g01 * g10);
-    if (!(beta2 > 0.0)) return false;  // the pair has become two real roots
-    const cdouble lambda(alpha, std::sqrt(beta2));
-    // An eigenvector g of the block for lambda, scaled so that (1, i)^H g = 2: then T = I
-    // for a block that is canonical already.
-    cdouble g0 = g01, g1 = lambda - g00;
-    const cdouble h0 = lambda - g11, h1 = g10;
-    if (std::norm(h0) + std::norm(h1) > std::norm(g0) + std::norm(g1)) g0 = h0, g1 = h1;
-    const cdouble c = g0 - cdouble(0.0, 1.0) * g1;
-    if (!(std::abs(c) > 0.0)) return false;
-    g0 *= 2.0 / c;
-    g1 *= 2.0 / c;
-    Eigen::Matrix2d t;
-    t << g0.real(), g0.imag(), g1.real(), g1.imag();
-    const double det = t.determinant();
-    if (!(std::abs(det) > 1e-8)) return false;
-    const Eigen::Matrix2d ti = t.inverse();
-    for (MatrixXd* m : {&x_, &e_}) transform_columns(*m, s, t);
-    for (MatrixXd* m : {&w_, &e_}) transform_rows(*m, s, ti);
-    e_(s, s) = e_(s + 1, s + 1) = lambda.real();
-    e_(s, s + 1) = lambda.imag();
-    e_(s + 1, s) = -lambda.imag();
-    values_(s) = lambda;
-    values_(s + 1) = std::conj(lambda);
+    if (!canonical_pair(s)) return false;
   }
   return true;
+}
+
+bool PencilContinuation::canonical_pair(Eigen::Index s) {
+  const double g00 = e_(s, s), g01 = e_(s, s + 1), g10 = e_(s + 1, s), g11 = e_(s + 1, s + 1);
+  const double alpha = 0.5 * (g00 + g11), d = 0.5 * (g00 - g11);
+  const double beta2 = -(d * d + g01 * g10);
+  if (!(beta2 > 0.0)) {  // the pair has become two real roots, or the iterate is still rough
+    const bool near_double = member_last_.size() == member_.size() &&
+                             member_last_[static_cast<std::size_t>(s)] == 1 &&
+                             std::abs(values_last_(s).imag()) <= 1e-7 * std::abs(values_last_(s));
+    return (steps_small_ || near_double) && split_pair(s);
+  }
+  const cdouble lambda(alpha, std::sqrt(beta2));
+  // An eigenvector g of the block for lambda, scaled so that (1, i)^H g = 2: then T = I
+  // for a block that is canonical already.
+  cdouble g0 = g01, g1 = lambda - g00;
+  const cdouble h0 = lambda - g11, h1 = g10;
+  if (std::norm(h0) + std::norm(h1) > std::norm(g0) + std::norm(g1)) g0 = h0, g1 = h1;
+  const cdouble c = g0 - cdouble(0.0, 1.0) * g1;
+  if (!(std::abs(c) > 0.0)) return false;
+  g0 *= 2.0 / c;
+  g1 *= 2.0 / c;
+  Eigen::Matrix2d t;
+  t << g0.real(), g0.imag(), g1.real(), g1.imag();
+  const double det = t.determinant();
+  if (!(std::abs(det) > 1e-8)) return false;
+  const Eigen::Matrix2d ti = t.inverse();
+  for (MatrixXd* m : {&x_, &e_}) transform_columns(*m, s, t);
+  for (MatrixXd* m : {&w_, &e_}) transform_rows(*m, s, ti);
+  e_(s, s) = e_(s + 1, s + 1) = lambda.real();
+  e_(s, s + 1) = lambda.imag();
+  e_(s + 1, s) = -lambda.imag();
+  values_(s) = lambda;
+  values_(s + 1) = std::conj(lambda);
+  return true;
+}
+
+// A pair's block with real eigenvalues mu+ > mu- (an overdamped mode's two roots after they
+// meet on the real axis, or a near-double real root that rounding had made a pair): its two
+// columns become the real eigenvectors t+-, each scaled to unit length, and the pair two real
+// roots. False when they are nearly parallel (too close to the point where the roots meet,
+// the step too long): the caller then restarts from QZ as before.
+bool PencilContinuation::split_pair(Eigen::Index s) {
+  const double g00 = e_(s, s), g01 = e_(s, s + 1), g10 = e_(s + 1, s), g11 = e_(s + 1, s + 1);
+  const double alpha = 0.5 * (g00 + g11), d = 0.5 * (g00 - g11);
+  const double root = std::sqrt(std::max(0.0, d * d + g01 * g10));
+  Eigen::Matrix2d t;
+  for (int l = 0; l < 2; ++l) {
+    const double mu = l == 0 ? alpha + root : alpha - root;
+    // (G - mu I) t = 0: t = (g01, mu - g00) or (mu - g11, g10), whichever is longer.
+    Eigen::Vector2d a(g01, mu - g00), b(mu - g11, g10);
+    Eigen::Vector2d v = a.squaredNorm() >= b.squaredNorm() ? a : b;
+    const double norm = v.norm();
+    if (!(norm > 0.0)) return false;
+    t.col(l) = v / norm;
+  }
+  const double det = t.determinant();
+  if (!(std::abs(det) > 1e-8)) return false;
+  const Eigen::Matrix2d ti = t.inverse();
+  for (MatrixXd* m : {&x_, &e_}) transform_columns(*m, s, t);
+  for (MatrixXd* m : {&w_, &e_}) transform_rows(*m, s, ti);
+  e_(s, s) = alpha + root;
+  e_(s + 1, s + 1) = alpha - root;
+  e_(s, s + 1) = e_(s + 1, s) = 0.0;
+  member_[static_cast<std::size_t>(s)] = member_[static_cast<std::size_t>(s + 1)] = 0;
+  block_.insert(std::upper_bound(block_.begin(), block_.end(), s), s + 1);
+  if (cluster_.size() == member_.size()) cluster_[static_cast<std::size_t>(s + 1)] = -1;
+  values_(s) = cdouble(alpha + root, 0.0);
+  values_(s + 1) = cdouble(alpha - root, 0.0);
+  structure_changed_ = true;
+  return true;
+}
+
+// Two real roots in adjacent columns whose cluster block has complex eigenvalues (an
+// overdamped mode's roots that have met and left the real axis): they become a pair, its block
+// brought to canonical form.
+bool PencilContinuation::merge_reals(Eigen::Index s) {
+  member_[static_cast<std::size_t>(s)] = 1;
+  member_[static_cast<std::size_t>(s + 1)] = -1;
+  block_.erase(std::find(block_.begin(), block_.end(), s + 1));
+  cluster_[static_cast<std::size_t>(s)] = cluster_[static_cast<std::size_t>(s + 1)] = -1;
+  structure_changed_ = true;
+  const double g00 = e_(s, s), g01 = e_(s, s + 1), g10 = e_(s + 1, s), g11 = e_(s + 1, s + 1);
+  const double d = 0.5 * (g00 - g11);
+  if (!(-(d * d + g01 * g10) > 0.0)) return false;
+  return canonical_pair(s);
 }
 
 // Pairs whose roots are within cluster_gap of each other (relative) form a cluster: two
@@ -400,9 +462,20 @@ bool PencilContinuation::diagonalise_real_cluster(const std::vector<Eigen::Index
   }
   // Already diagonal to rounding (a double root of two identical trucks: any basis of its
   // plane is an eigenbasis, and rounding alone may make the block's roots complex).
-  const double mean = h.trace() / static_cast<double>(k);
-  if ((h - mean * MatrixXd::Identity(k, k)).cwiseAbs().maxCoeff() <= 1e-10 * std::abs(mean) &&
-      (h - MatrixXd(h.diagonal().asDiagonal())).cwiseAbs().maxCoeff() <= 1e-13 * std::abs(mean)) {
+  double mean = 0.0;
+  for (Eigen::Index i = 0; i < k; ++i) mean += h(i, i);
+  mean /= static_cast<double>(k);
+  double spread = 0.0, coupling = 0.0;  // largest |h_ii - mean|, largest |h_ij|, i != j
+  for (Eigen::Index j = 0; j < k; ++j) {
+    for (Eigen::Index i = 0; i < k; ++i) {
+      if (i == j) {
+        spread = std::max(spread, std::abs(h(i, i) - mean));
+      } else {
+        coupling = std::max(coupling, std::abs(h(i, j)));
+      }
+    }
+  }
+  if (std::max(spread, coupling) <= 1e-10 * std::abs(mean) && coupling <= 1e-13 * std::abs(mean)) {
     return true;
   }
   // Roots a hair apart and a coupling still larger than that (early steps): the block's
@@ -411,6 +484,7 @@ bool PencilContinuation::diagonalise_real_cluster(const std::vector<Eigen::Index
   Eigen::EigenSolver<MatrixXd> es(h);
   if (es.info() != Eigen::Success) return false;
   if (es.eigenvalues().imag().cwiseAbs().maxCoeff() != 0.0) {
+    if (steps_small_ && k == 2 && members[1] == members[0] + 1) return merge_reals(members[0]);
     unseparated_ = true;
     return true;
   }
@@ -689,22 +763,31 @@ ContinuationStatus PencilContinuation::compute(const MatrixXd& a, const MatrixXd
   status_ = ContinuationStatus::not_converged;
   bool ok = false;
   int steps = 0;
-  if (resumed) {
-    x_last_ = x_;
-    w_last_ = w_;
-    if (extrapolate != 0.0 && have_previous_) {
-      align_previous_clusters();
-      predict(extrapolate, earlier_step);
-      ok = newton(a, b);
-      steps = iterations_;
-      // Near a point where two roots meet the trajectory bends faster than a secant follows
-      // (measured: most failures at low speed were the first step from the secant): the
-      // last solution itself is the better start, and far cheaper than a new QZ.
-      if (!ok) {
-        x_ = x_last_;
-        w_ = w_last_;
-      }
-    }
+  // The last solution, with its pattern of pairs and real roots (a step may split a pair or
+  // merge two real roots).
+  x_last_ = x_;
+  w_last_ = w_;
+  member_last_ = member_;
+  block_last_ = block_;
+  values_last_ = values_;
+  auto back_to_last = [&] {
+    x_ = x_last_;
+    w_ = w_last_;
+    member_ = member_last_;
+    block_ = block_last_;
+    values_ = values_last_;
+    structure_changed_ = false;
+  };
+  structure_changed_ = false;
+  if (resumed && extrapolate != 0.0 && have_previous_) {
+    align_previous_clusters();
+    predict(extrapolate, earlier_step);
+    ok = newton(a, b);
+    steps = iterations_;
+    // Near a point where two roots meet the trajectory bends faster than a secant follows
+    // (measured: most failures at low speed were the first step from the secant): the
+    // last solution itself is the better start, and far cheaper than a new QZ.
+    if (!ok) back_to_last();
   }
   if (!ok) {
     ok = newton(a, b);
@@ -712,21 +795,21 @@ ContinuationStatus PencilContinuation::compute(const MatrixXd& a, const MatrixXd
   }
   iterations_ = steps;
   if (!ok) {
-    if (resumed) {  // keep the last good solution for a restart decision by the caller
-      x_ = x_last_;
-      w_ = w_last_;
-    }
+    back_to_last();  // the last good solution, for a restart decision by the caller
     return status_;
   }
   normalise_columns();
-  have_earlier_ = have_previous_ && resumed;
+  // Older solutions are only a prediction's points while their columns mean what this one's
+  // do: after a pair split or a merge the sweep goes on from this solution alone.
+  const bool keep_history = resumed && !structure_changed_;
+  have_earlier_ = have_previous_ && keep_history;
   if (have_earlier_) {
     x_earlier_.swap(x_previous_);
     w_earlier_.swap(w_previous_);
   }
   x_previous_ = x_last_;
   w_previous_ = w_last_;
-  have_previous_ = resumed;
+  have_previous_ = keep_history;
   status_ = ContinuationStatus::converged;
   return status_;
 }
@@ -774,6 +857,13 @@ bool PencilContinuation::newton(const MatrixXd& a, const MatrixXd& b) {
       if (!w_.allFinite()) return false;
     }
     multiply_into(w_, q_, e_, -1.0);
+    // A first iterate's errors can be larger than a pair's imaginary part or a near-double
+    // real root's gap, and make the block's roots real, or complex, for a step: a pair splits
+    // and two real roots merge only once the steps are small, so that the block is the
+    // pencil's (a split on the first step from a prediction, of pairs 2e-6 off the real axis,
+    // flip-flopped for eight steps per speed over 80-90 ft/s: measured), or for a pair that
+    // was a real double root made complex by rounding (split_pair).
+    steps_small_ = last_step < 1e-6;
     if (!canonical_blocks()) return false;
     find_clusters();
     if (!diagonalise_clusters() || !canonical_blocks(true)) return false;

@@ -86,6 +86,9 @@ class PencilContinuation {
  private:
   // false if a pair's block has real eigenvalues; clustered_only: the clusters' blocks only
   bool canonical_blocks(bool clustered_only = false);
+  bool canonical_pair(Eigen::Index s);
+  bool split_pair(Eigen::Index s);
+  bool merge_reals(Eigen::Index s);
   void find_clusters();
   void align_previous_clusters();
   void align_clusters(MatrixXd& x, MatrixXd& w);
@@ -105,9 +108,14 @@ class PencilContinuation {
   bool have_previous_ = false, have_earlier_ = false;
   bool unseparated_ = false;  // a real cluster left for a later step
   Eigen::PartialPivLU<MatrixXd> lu_;
-  std::vector<int> member_;
-  std::vector<Eigen::Index> block_;  // first column of each block (1 or 2 columns)
-  std::vector<int> cluster_;         // per column: the cluster of its pair, -1 if none
+  std::vector<int> member_, member_last_;
+  std::vector<Eigen::Index> block_, block_last_;  // first column of each block (1 or 2 columns)
+  std::vector<Eigen::Index> scratch_blocks_;
+  VectorXcd values_last_;
+  bool structure_changed_ = false;
+  bool steps_small_ = false;  // the last Newton step was small: the blocks are the pencil's  // a
+                              // pair split or two real roots merged in this compute()
+  std::vector<int> cluster_;  // per column: the cluster of its pair, -1 if none
   std::vector<std::vector<Eigen::Index>> clusters_;
   VectorXcd values_;
   int iterations_ = 0;

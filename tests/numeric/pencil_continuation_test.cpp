@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <random>
 
@@ -244,6 +245,54 @@ TEST(PencilContinuation, RefusesInfiniteRootsAndMisuse) {
   EXPECT_FALSE(cont.start(qz, p.a));
   EXPECT_EQ(cont.status(), ContinuationStatus::not_started);
   EXPECT_THROW(cont.compute(p.a, p.b), std::logic_error);
+}
+
+// lambda I - M with M = [[-1, 1], [t, -1]]: roots -1 +- sqrt(t), a pair for t < 0, two real
+// roots for t > 0, meeting at -1 for t = 0 (in the pencil form lambda A + B, A = I, B = -M).
+Pencil meeting_roots(double t) {
+  Pencil p;
+  p.a = MatrixXd::Identity(2, 2);
+  p.b.resize(2, 2);
+  p.b << 1.0, -1.0, -t, 1.0;
+  return p;
+}
+
+// Two real roots 2e-5 apart that become a pair as the pencil moves: they are merged into a
+// pair within the continuation (no QZ), once Newton's steps are small.
+TEST(PencilContinuation, MergesTwoRealRootsIntoAPair) {
+  PencilContinuation cont = started(meeting_roots(1e-10));
+  ASSERT_EQ(cont.pair_member(0), 0);
+  ASSERT_EQ(cont.pair_member(1), 0);
+  const Pencil next = meeting_roots(-1e-10);
+  ASSERT_EQ(cont.compute(next.a, next.b), ContinuationStatus::converged);
+  EXPECT_EQ(cont.pair_member(0), 1);
+  EXPECT_EQ(cont.pair_member(1), -1);
+  EXPECT_NEAR(cont.eigenvalues()(0).real(), -1.0, 1e-14);
+  EXPECT_NEAR(cont.eigenvalues()(0).imag(), 1e-5, 1e-14);
+  EXPECT_LE(cont.residual(), 1e-14);
+}
+
+// A pair 3e-8 off the real axis (relative), the way rounding presents a real double root,
+// that has two real roots at the next parameter: split within the continuation.
+TEST(PencilContinuation, SplitsANearRealPairIntoTwoRealRoots) {
+  PencilContinuation cont = started(meeting_roots(-1e-15));
+  ASSERT_EQ(cont.pair_member(0), 1);
+  const Pencil next = meeting_roots(1e-15);
+  ASSERT_EQ(cont.compute(next.a, next.b), ContinuationStatus::converged);
+  EXPECT_EQ(cont.pair_member(0), 0);
+  EXPECT_EQ(cont.pair_member(1), 0);
+  const double hi = std::max(cont.eigenvalues()(0).real(), cont.eigenvalues()(1).real());
+  const double lo = std::min(cont.eigenvalues()(0).real(), cont.eigenvalues()(1).real());
+  EXPECT_NEAR(hi, -1.0 + std::sqrt(1e-15), 1e-15);
+  EXPECT_NEAR(lo, -1.0 - std::sqrt(1e-15), 1e-15);
+  EXPECT_EQ(cont.eigenvalues()(0).imag(), 0.0);
+  EXPECT_LE(cont.residual(), 1e-14);
+  // The same at a pair's distance from the axis that is not rounding's (1e-5): a split
+  // needs Newton's steps to be small first, so the first step's real block is refused and the
+  // caller's QZ decides.
+  PencilContinuation far = started(meeting_roots(-1e-10));
+  const Pencil across = meeting_roots(1e-10);
+  EXPECT_EQ(far.compute(across.a, across.b), ContinuationStatus::not_converged);
 }
 
 }  // namespace
