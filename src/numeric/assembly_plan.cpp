@@ -25,24 +25,67 @@ AssemblyPlan::AssemblyPlan(const Coupling& cp)
   }
   upper_.setZero(spatial_total_, size_);
   lower_.setZero(spatial_total_, size_);
-  for (Part& p : parts_) ok_ = read(p) && ok_;
+  read_all(nullptr);
 }
 
 bool AssemblyPlan::refresh(const ComponentData* data) {
-  ok_ = true;
-  for (Part& p : parts_) {
-    if (p.instance.data == data) ok_ = read(p) && ok_;
-  }
+  read_all(data);
   return ok_;
 }
 
-// Z_k (assembly.hpp), the instance's share Z_k^T A_k Z_k and its rows of U and L.
-bool AssemblyPlan::read(Part& p) {
+// The instances of `data` (of every component for nullptr). The first instance of a component
+// forms its basis and state form; the others (the sweep's second truck) take them from it.
+void AssemblyPlan::read_all(const ComponentData* data) {
+  ok_ = true;
+  for (std::size_t k = 0; k < parts_.size(); ++k) {
+    Part& p = parts_[k];
+    if (data != nullptr && p.instance.data != data) continue;
+    const Part* first = nullptr;
+    for (std::size_t j = 0; j < k && first == nullptr; ++j) {
+      if (parts_[j].instance.data == p.instance.data) first = &parts_[j];
+    }
+    ok_ = read(p, first) && ok_;
+  }
+}
+
+// Z_k (assembly.hpp), the instance's share Z_k^T A_k Z_k and its rows of U and L; the basis
+// and the component's state form from `first`, another instance of the same component read
+// just before, when there is one.
+bool AssemblyPlan::read(Part& p, const Part* first) {
   const ComponentData& c = *p.instance.data;
-  auto basis = real_mode_basis(c);
-  if (!basis || basis->cols() != p.modes) return false;
-  p.psi = std::move(*basis);
+  if (first != nullptr) {
+    if (first->psi.cols() != p.modes) return false;
+    p.psi = first->psi;
+    p.phi = first->phi;
+    p.ak = first->ak;
+    p.bk = first->bk;
+  } else {
+    auto basis = real_mode_basis(c);
+    if (!basis || basis->cols() != p.modes) return false;
+    p.psi = std::move(*basis);
+    read_state_form(p, c);
+  }
   p.z = instance_basis(p.instance, p.e, p.psi, independent_);
+  multiply_into(p.ak, p.z, p.tmp);
+  multiply_transposed_into(p.z, p.tmp, p.a_local);
+  multiply_into(p.bk, p.z, p.tmp);
+  multiply_transposed_into(p.z, p.tmp, p.b_local);
+
+  // Phi times each half of Z_k: the instance's rows of U and L.
+  const Eigen::Index n = p.instance.ordered;
+  const MatrixXd up = p.phi * p.z.topRows(n);
+  const MatrixXd low = p.phi * p.z.bottomRows(n);
+  for (std::size_t l = 0; l < p.global.size(); ++l) {
+    const int g = p.global[l];
+    const auto col = static_cast<Eigen::Index>(l);
+    upper_.col(g).segment(p.instance.spatial_offset, c.nj) = up.col(col);
+    lower_.col(g).segment(p.instance.spatial_offset, c.nj) = low.col(col);
+  }
+  return true;
+}
+
+// The component's ordered state form A_k, B_k.
+void AssemblyPlan::read_state_form(Part& p, const ComponentData& c) {
   // PHI^T M PHI and the others, each formed again only when its matrix or PHI changed (a
   // speed changes the truck's damping alone).
   const auto phi = view(c.phi);
@@ -60,22 +103,6 @@ bool AssemblyPlan::read(Part& p) {
     *out = p.phi.transpose() * *kept * p.phi;
   }
   build_state_form(p.mo, p.co, p.ko, p.ak, p.bk);
-  multiply_into(p.ak, p.z, p.tmp);
-  multiply_transposed_into(p.z, p.tmp, p.a_local);
-  multiply_into(p.bk, p.z, p.tmp);
-  multiply_transposed_into(p.z, p.tmp, p.b_local);
-
-  // Phi times each half of Z_k: the instance's rows of U and L.
-  const Eigen::Index n = p.instance.ordered;
-  const MatrixXd up = p.phi * p.z.topRows(n);
-  const MatrixXd low = p.phi * p.z.bottomRows(n);
-  for (std::size_t l = 0; l < p.global.size(); ++l) {
-    const int g = p.global[l];
-    const auto col = static_cast<Eigen::Index>(l);
-    upper_.col(g).segment(p.instance.spatial_offset, c.nj) = up.col(col);
-    lower_.col(g).segment(p.instance.spatial_offset, c.nj) = low.col(col);
-  }
-  return true;
 }
 
 void AssemblyPlan::assemble(MatrixXd& a, MatrixXd& b) {

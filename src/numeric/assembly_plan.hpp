@@ -54,7 +54,9 @@ class AssemblyPlan {
     MatrixXd phi, mass, damping, stiffness, mo, co, ko;  // the inputs last read, PHI^T X PHI
     std::vector<int> global;                             // local coordinate -> system coordinate
   };
-  bool read(Part& p);
+  void read_all(const ComponentData* data);
+  bool read(Part& p, const Part* first);
+  static void read_state_form(Part& p, const ComponentData& c);
 
   std::vector<Part> parts_;
   int size_ = 0, independent_ = 0, spatial_total_ = 0;
