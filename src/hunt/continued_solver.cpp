@@ -88,7 +88,7 @@ struct ContinuedSolver::State {
   bool truck_started = false, system_started = false;
   VectorXd scale;             // the system pencil's equilibration at the last QZ start
   std::vector<MatrixXd> psi;  // each instance's real mode basis at the last speed
-  MatrixXd truck_a, truck_b, sys_a, sys_b, v, upper, lower;
+  MatrixXd truck_a, truck_b, sys_a, sys_b, v, upper, lower, scaled_carry;
   double last_speed = NAN, previous_speed = NAN, earlier_speed = NAN;
   double secant = 0.0;   // (V - V_last) / (V_last - V_previous): the predictor's step ratio
   double earlier = 0.0;  // (V_previous - V_earlier) / (V_last - V_previous), for its parabola
@@ -111,6 +111,13 @@ struct ContinuedSolver::State {
   }
 
   std::optional<std::vector<ModeSample>> solve(double speed);
+  // sys_a, sys_b <- diag(s) sys diag(s), in place.
+  void scale_pencil(const VectorXd& s) {
+    for (MatrixXd* m : {&sys_a, &sys_b}) {
+      for (Eigen::Index j = 0; j < m->cols(); ++j)
+        for (Eigen::Index i = 0; i < m->rows(); ++i) (*m)(i, j) *= s(i) * s(j);
+    }
+  }
   void truck_modes(double speed);
 };
 
@@ -173,17 +180,15 @@ std::optional<std::vector<ModeSample>> ContinuedSolver::State::solve(double spee
         held = plan->component(k);
       }
       const Eigen::Index at = plan->eta_offset(k);
-      const VectorXd d = scale.segment(at, m);
-      system.change_coordinates(at, d.cwiseInverse().asDiagonal() * carry * d.asDiagonal());
+      scaled_carry.resize(m, m);  // D^-1 carry D with D the pencil's scaling of these rows
+      for (Eigen::Index j = 0; j < m; ++j)
+        for (Eigen::Index i = 0; i < m; ++i)
+          scaled_carry(i, j) = carry(i, j) * scale(at + j) / scale(at + i);
+      system.change_coordinates(at, scaled_carry);
     }
-    sys_a = scale.asDiagonal() * sys_a * scale.asDiagonal();
-    sys_b = scale.asDiagonal() * sys_b * scale.asDiagonal();
+    scale_pencil(scale);
     ok = continue_from_last(system, sys_a, sys_b);
-    if (!ok) {  // back to the unscaled pencil for a fresh start
-      const VectorXd inv = scale.cwiseInverse();
-      sys_a = inv.asDiagonal() * sys_a * inv.asDiagonal();
-      sys_b = inv.asDiagonal() * sys_b * inv.asDiagonal();
-    }
+    if (!ok) scale_pencil(scale.cwiseInverse());  // back to the unscaled pencil for a fresh start
   }
   if (!ok) {
     scale = numeric::equilibrate(sys_a, sys_b);

@@ -536,35 +536,64 @@ namespace {
 // align_clusters() does it but with every small matrix on the stack: its general path costs a
 // dozen heap blocks per cluster, and this runs for six clusters and two older solutions at
 // every speed (measured: a tenth of the sweep).
+// Four-wide and eight-wide vectors for the loops below (GCC's vector extensions: AVX-512 or
+// AVX2 registers in the clones that target them, pairs of SSE2 registers otherwise). The
+// clones are chosen once, at load time, by the CPU (target_clones); they may contract a
+// product and a sum into one FMA, which changes rounding only.
+typedef double v4d __attribute__((vector_size(32)));
+typedef double v8d __attribute__((vector_size(64)));
+
+// out[i][j] = sum_r col_i[r] col_j[r] for i < 4, j < 8: the old cluster columns (0-3) against
+// themselves and against the last solution's (4-7). One vector of a row's eight entries,
+// times each of its first four: no horizontal sums.
+__attribute__((target_clones("avx512f", "avx2", "default"))) void cluster_gram(
+    const double* const (&col)[8], Eigen::Index rows, double (&out)[4][8]) {
+  v8d acc[4] = {};
+  for (Eigen::Index r = 0; r < rows; ++r) {
+    const v8d v = {col[0][r], col[1][r], col[2][r], col[3][r],
+                   col[4][r], col[5][r], col[6][r], col[7][r]};
+    for (int i = 0; i < 4; ++i) acc[i] += v[i] * v;
+  }
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 8; ++j) out[i][j] = acc[i][j];
+}
+
+// x(:, c) <- x(:, c) t for four columns c, in place (t row-major: t[i] is row i).
+__attribute__((target_clones("avx512f", "avx2", "default"))) void transform_four_columns(
+    double* const (&xc)[4], Eigen::Index rows, const v4d (&t)[4]) {
+  for (Eigen::Index r = 0; r < rows; ++r) {
+    const v4d out = xc[0][r] * t[0] + xc[1][r] * t[1] + xc[2][r] * t[2] + xc[3][r] * t[3];
+    for (int j = 0; j < 4; ++j) xc[j][r] = out[j];
+  }
+}
+
+// w(c, :) <- t w(c, :) for four rows c, in place (tc[k] is column k of t).
+__attribute__((target_clones("avx512f", "avx2", "default"))) void transform_four_rows(
+    double* w, Eigen::Index ld, Eigen::Index cols, const Eigen::Index (&c)[4], const v4d (&tc)[4]) {
+  for (Eigen::Index col = 0; col < cols; ++col) {
+    double* wc = w + col * ld;
+    const v4d out = wc[c[0]] * tc[0] + wc[c[1]] * tc[1] + wc[c[2]] * tc[2] + wc[c[3]] * tc[3];
+    for (int i = 0; i < 4; ++i) wc[c[i]] = out[i];
+  }
+}
+
 void align_pair_of_pairs(MatrixXd& x, MatrixXd& w, const MatrixXd& last,
                          const Eigen::Index (&c)[4]) {
-  const Eigen::Index rows = x.rows(), n = x.cols();
-  // gram(i, j) = old_i . old_j, cross(i, j) = old_i . last_j over the cluster's four columns.
-  double gram[4][4] = {}, cross[4][4] = {};
-  const double* o[4] = {x.col(c[0]).data(), x.col(c[1]).data(), x.col(c[2]).data(),
-                        x.col(c[3]).data()};
-  const double* l[4] = {last.col(c[0]).data(), last.col(c[1]).data(), last.col(c[2]).data(),
-                        last.col(c[3]).data()};
-  for (Eigen::Index r = 0; r < rows; ++r) {
-    const double ov[4] = {o[0][r], o[1][r], o[2][r], o[3][r]};
-    const double lv[4] = {l[0][r], l[1][r], l[2][r], l[3][r]};
-    for (int i = 0; i < 4; ++i) {
-      for (int j = 0; j < 4; ++j) {
-        gram[i][j] += ov[i] * ov[j];
-        cross[i][j] += ov[i] * lv[j];
-      }
-    }
-  }
+  const double* const col[8] = {x.col(c[0]).data(),    x.col(c[1]).data(),    x.col(c[2]).data(),
+                                x.col(c[3]).data(),    last.col(c[0]).data(), last.col(c[1]).data(),
+                                last.col(c[2]).data(), last.col(c[3]).data()};
+  double gram[4][8];  // [old . old | old . last] over the cluster's four columns
+  cluster_gram(col, x.rows(), gram);
   // The complex inner products of the pairs' columns (u, v), as in align_clusters().
-  auto complex_product = [](const double(&m)[4][4], int a, int b) {
-    return cdouble(m[2 * a][2 * b] + m[2 * a + 1][2 * b + 1],
-                   m[2 * a][2 * b + 1] - m[2 * a + 1][2 * b]);
+  auto complex_product = [&](int a, int b) {
+    return cdouble(gram[2 * a][b] + gram[2 * a + 1][b + 1],
+                   gram[2 * a][b + 1] - gram[2 * a + 1][b]);
   };
   Eigen::Matrix2cd g, cr;
   for (int a = 0; a < 2; ++a) {
     for (int b = 0; b < 2; ++b) {
-      g(a, b) = complex_product(gram, a, b);
-      cr(a, b) = complex_product(cross, a, b);
+      g(a, b) = complex_product(a, 2 * b);
+      cr(a, b) = complex_product(a, 4 + 2 * b);
     }
   }
   const Eigen::Matrix2cd rc = inverse_2x2(g) * cr;
@@ -573,18 +602,15 @@ void align_pair_of_pairs(MatrixXd& x, MatrixXd& w, const MatrixXd& last,
   Eigen::Matrix4d t, ti;
   write_real_form(rc, t);
   write_real_form(rci, ti);
-  double* xc[4] = {x.col(c[0]).data(), x.col(c[1]).data(), x.col(c[2]).data(), x.col(c[3]).data()};
-  for (Eigen::Index r = 0; r < rows; ++r) {  // X_old,C <- X_old,C R
-    const double v[4] = {xc[0][r], xc[1][r], xc[2][r], xc[3][r]};
-    for (int j = 0; j < 4; ++j)
-      xc[j][r] = v[0] * t(0, j) + v[1] * t(1, j) + v[2] * t(2, j) + v[3] * t(3, j);
+  v4d rows_of_t[4], cols_of_ti[4];
+  for (int i = 0; i < 4; ++i) {
+    rows_of_t[i] = v4d{t(i, 0), t(i, 1), t(i, 2), t(i, 3)};
+    cols_of_ti[i] = v4d{ti(0, i), ti(1, i), ti(2, i), ti(3, i)};
   }
-  for (Eigen::Index col = 0; col < n; ++col) {  // W_old,C <- R^-1 W_old,C
-    double* wc = w.col(col).data();
-    const double v[4] = {wc[c[0]], wc[c[1]], wc[c[2]], wc[c[3]]};
-    for (int i = 0; i < 4; ++i)
-      wc[c[i]] = ti(i, 0) * v[0] + ti(i, 1) * v[1] + ti(i, 2) * v[2] + ti(i, 3) * v[3];
-  }
+  double* const xc[4] = {x.col(c[0]).data(), x.col(c[1]).data(), x.col(c[2]).data(),
+                         x.col(c[3]).data()};
+  transform_four_columns(xc, x.rows(), rows_of_t);                   // X_old,C <- X_old,C R
+  transform_four_rows(w.data(), w.rows(), w.cols(), c, cols_of_ti);  // W_old,C <- R^-1 W_old,C
 }
 
 }  // namespace

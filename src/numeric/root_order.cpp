@@ -67,7 +67,10 @@ double modulus_key(cdouble z) {
 
 std::vector<int> mode_order(const std::vector<cdouble>& roots) {
   std::vector<int> p = identity(roots.size());
-  auto mod = [&](int i) { return std::abs(roots[static_cast<std::size_t>(i)]); };
+  // Each modulus once (a hypot), not per comparison: the same numbers, so the same order.
+  std::vector<double> moduli(roots.size());
+  for (std::size_t i = 0; i < roots.size(); ++i) moduli[i] = std::abs(roots[i]);
+  auto mod = [&](int i) { return moduli[static_cast<std::size_t>(i)]; };
   std::stable_sort(p.begin(), p.end(), [&](int a, int b) { return mod(a) < mod(b); });
   // Runs of equal modulus (relative 1e-10 to the run's first member), then sort each run.
   constexpr double tol = 1e-10;
