@@ -12,6 +12,7 @@
 #include "numeric/pencil_continuation.hpp"
 #include "numeric/root_order.hpp"
 #include "numeric/segments.hpp"
+#include "numeric/small_solve.hpp"
 #include "numeric/state_form.hpp"
 
 namespace dynalist::hunt {
@@ -45,16 +46,14 @@ std::vector<cdouble> mode_shape(const MatrixXd& upper, const MatrixXd& lower, Ei
   std::vector<cdouble> out(static_cast<std::size_t>(n));
   for (Eigen::Index r = 0; r < n; ++r)
     out[static_cast<std::size_t>(r)] = packed_entry(half, r, j, member);
-  std::vector<double> squares(out.size());
   double largest = 0.0;
-  for (std::size_t r = 0; r < out.size(); ++r)
-    largest = std::max(largest, squares[r] = std::norm(out[r]));
+  for (const cdouble& x : out) largest = std::max(largest, std::norm(x));
   // As numeric::normalised: hypot only for the candidates within 1e-12 of the largest square.
   const bool squares_exact = largest > 1e-290 && largest < 1e290;
   std::size_t at = 0;
   double best = -1.0;
   for (std::size_t r = 0; r < out.size(); ++r) {
-    if (squares_exact && !(squares[r] >= largest * (1.0 - 1e-12))) continue;
+    if (squares_exact && !(std::norm(out[r]) >= largest * (1.0 - 1e-12))) continue;
     if (std::abs(out[r]) > best) best = std::abs(out[r]), at = r;
   }
   dominant = static_cast<int>(at);
@@ -175,8 +174,9 @@ std::optional<std::vector<ModeSample>> ContinuedSolver::State::solve(double spee
       if (m == 0) continue;
       if (plan->component(k) != held) {
         // Square when every mode is kept (an LU does); a least-squares fit otherwise.
-        carry = basis.rows() == m ? MatrixXd(basis.partialPivLu().solve(psi[k]))
-                                  : MatrixXd(basis.colPivHouseholderQr().solve(psi[k]));
+        carry = psi[k];
+        if (basis.rows() != m || !numeric::small_solve(basis, carry))
+          carry = basis.colPivHouseholderQr().solve(psi[k]);
         held = plan->component(k);
       }
       const Eigen::Index at = plan->eta_offset(k);

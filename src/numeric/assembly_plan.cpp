@@ -72,14 +72,18 @@ bool AssemblyPlan::read(Part& p, const Part* first) {
   multiply_transposed_into(p.z, p.tmp, p.b_local);
 
   // Phi times each half of Z_k: the instance's rows of U and L.
-  const Eigen::Index n = p.instance.ordered;
-  const MatrixXd up = p.phi * p.z.topRows(n);
-  const MatrixXd low = p.phi * p.z.bottomRows(n);
+  const int n = p.instance.ordered, nj = static_cast<int>(p.phi.rows());
+  const int zc = static_cast<int>(p.z.cols()), zr = static_cast<int>(p.z.rows());
+  p.up.resize(nj, zc);
+  p.low.resize(nj, zc);
+  small_dgemm('N', 'N', nj, zc, n, 1.0, p.phi.data(), nj, p.z.data(), zr, 0.0, p.up.data(), nj);
+  small_dgemm('N', 'N', nj, zc, n, 1.0, p.phi.data(), nj, p.z.data() + n, zr, 0.0, p.low.data(),
+              nj);
   for (std::size_t l = 0; l < p.global.size(); ++l) {
     const int g = p.global[l];
     const auto col = static_cast<Eigen::Index>(l);
-    upper_.col(g).segment(p.instance.spatial_offset, c.nj) = up.col(col);
-    lower_.col(g).segment(p.instance.spatial_offset, c.nj) = low.col(col);
+    upper_.col(g).segment(p.instance.spatial_offset, c.nj) = p.up.col(col);
+    lower_.col(g).segment(p.instance.spatial_offset, c.nj) = p.low.col(col);
   }
   return true;
 }
@@ -100,7 +104,8 @@ void AssemblyPlan::read_state_form(Part& p, const ComponentData& c) {
       continue;
     }
     *kept = given;
-    *out = p.phi.transpose() * *kept * p.phi;
+    multiply_into(*kept, p.phi, p.tmp);  // by the small kernel, as every product here
+    multiply_transposed_into(p.phi, p.tmp, *out);
   }
   build_state_form(p.mo, p.co, p.ko, p.ak, p.bk);
 }

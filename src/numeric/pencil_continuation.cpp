@@ -129,6 +129,48 @@ Eigen::Matrix2cd inverse_2x2(const Eigen::Matrix2cd& h) {
   return out;
 }
 
+// Four-wide and eight-wide vectors for the cluster loops (align_pair_of_pairs,
+// diagonalise_pair_of_pairs) (GCC's vector extensions: AVX-512 or
+// AVX2 registers in the clones that target them, pairs of SSE2 registers otherwise). The
+// clones are chosen once, at load time, by the CPU (target_clones); they may contract a
+// product and a sum into one FMA, which changes rounding only.
+typedef double v4d __attribute__((vector_size(32)));
+typedef double v8d __attribute__((vector_size(64)));
+
+// out[i][j] = sum_r col_i[r] col_j[r] for i < 4, j < 8: the old cluster columns (0-3) against
+// themselves and against the last solution's (4-7). One vector of a row's eight entries,
+// times each of its first four: no horizontal sums.
+__attribute__((target_clones("avx512f", "avx2", "default"))) void cluster_gram(
+    const double* const (&col)[8], Eigen::Index rows, double (&out)[4][8]) {
+  v8d acc[4] = {};
+  for (Eigen::Index r = 0; r < rows; ++r) {
+    const v8d v = {col[0][r], col[1][r], col[2][r], col[3][r],
+                   col[4][r], col[5][r], col[6][r], col[7][r]};
+    for (int i = 0; i < 4; ++i) acc[i] += v[i] * v;
+  }
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 8; ++j) out[i][j] = acc[i][j];
+}
+
+// x(:, c) <- x(:, c) t for four columns c, in place (t row-major: t[i] is row i).
+__attribute__((target_clones("avx512f", "avx2", "default"))) void transform_four_columns(
+    double* const (&xc)[4], Eigen::Index rows, const v4d (&t)[4]) {
+  for (Eigen::Index r = 0; r < rows; ++r) {
+    const v4d out = xc[0][r] * t[0] + xc[1][r] * t[1] + xc[2][r] * t[2] + xc[3][r] * t[3];
+    for (int j = 0; j < 4; ++j) xc[j][r] = out[j];
+  }
+}
+
+// w(c, :) <- t w(c, :) for four rows c, in place (tc[k] is column k of t).
+__attribute__((target_clones("avx512f", "avx2", "default"))) void transform_four_rows(
+    double* w, Eigen::Index ld, Eigen::Index cols, const Eigen::Index (&c)[4], const v4d (&tc)[4]) {
+  for (Eigen::Index col = 0; col < cols; ++col) {
+    double* wc = w + col * ld;
+    const v4d out = wc[c[0]] * tc[0] + wc[c[1]] * tc[1] + wc[c[2]] * tc[2] + wc[c[3]] * tc[3];
+    for (int i = 0; i < 4; ++i) wc[c[i]] = out[i];
+  }
+}
+
 }  // namespace
 
 const char* to_string(ContinuationStatus s) {
@@ -165,7 +207,7 @@ bool PencilContinuation::start(const RealGeneralizedEigenSolver& qz, const Matri
   if (!w_.allFinite()) return false;
   q_.setZero(n, n);
   have_previous_ = have_earlier_ = false;
-  normalise_columns();
+  normalise_columns(false);
   iterations_ = 0;
   residual_ = 0.0;
   status_ = ContinuationStatus::converged;
@@ -200,14 +242,15 @@ void PencilContinuation::change_coordinates(Eigen::Index first, const MatrixXd& 
   // x_new = S x_old; the pencil is then about S^-T A S^-1, so P = A X becomes S^-T P and
   // W = P^-1 becomes W S^T.
   const int mi = static_cast<int>(m), n = static_cast<int>(x_.cols());
+  st_ = s.transpose();  // once for the three solutions (a transposed operand is copied per call)
   auto apply = [&](MatrixXd& x, MatrixXd& w) {
     tmp_.resize(m, n);  // S X(first.., :)
     small_dgemm('N', 'N', mi, n, mi, 1.0, s.data(), mi, x.data() + first,
                 static_cast<int>(x.rows()), 0.0, tmp_.data(), mi);
     x.middleRows(first, m) = tmp_;
     tmp_.resize(n, m);  // W(:, first..) S^T
-    small_dgemm('N', 'T', n, mi, mi, 1.0, w.col(first).data(), static_cast<int>(w.rows()), s.data(),
-                mi, 0.0, tmp_.data(), n);
+    small_dgemm('N', 'N', n, mi, mi, 1.0, w.col(first).data(), static_cast<int>(w.rows()),
+                st_.data(), mi, 0.0, tmp_.data(), n);
     w.middleCols(first, m) = tmp_;
   };
   apply(x_, w_);
@@ -431,22 +474,18 @@ bool PencilContinuation::diagonalise_pair_of_pairs(Eigen::Index s0, Eigen::Index
   write_real_form(c, t);
   write_real_form(inverse_2x2(c), ti);
   const Eigen::Index cols[4] = {s0, s0 + 1, s1, s1 + 1};
+  v4d rows_of_t[4], cols_of_ti[4];
+  for (int i = 0; i < 4; ++i) {
+    rows_of_t[i] = v4d{t(i, 0), t(i, 1), t(i, 2), t(i, 3)};
+    cols_of_ti[i] = v4d{ti(0, i), ti(1, i), ti(2, i), ti(3, i)};
+  }
   for (MatrixXd* m : {&x_, &e_}) {
-    for (Eigen::Index r = 0; r < m->rows(); ++r) {
-      const Eigen::Vector4d g((*m)(r, cols[0]), (*m)(r, cols[1]), (*m)(r, cols[2]),
-                              (*m)(r, cols[3]));
-      const Eigen::Vector4d out = t.transpose() * g;
-      for (int l = 0; l < 4; ++l) (*m)(r, cols[l]) = out(l);
-    }
+    double* const mc[4] = {m->col(cols[0]).data(), m->col(cols[1]).data(), m->col(cols[2]).data(),
+                           m->col(cols[3]).data()};
+    transform_four_columns(mc, m->rows(), rows_of_t);
   }
-  for (MatrixXd* m : {&w_, &e_}) {
-    for (Eigen::Index cc = 0; cc < m->cols(); ++cc) {
-      const Eigen::Vector4d g((*m)(cols[0], cc), (*m)(cols[1], cc), (*m)(cols[2], cc),
-                              (*m)(cols[3], cc));
-      const Eigen::Vector4d out = ti * g;
-      for (int l = 0; l < 4; ++l) (*m)(cols[l], cc) = out(l);
-    }
-  }
+  for (MatrixXd* m : {&w_, &e_})
+    transform_four_rows(m->data(), m->rows(), m->cols(), cols, cols_of_ti);
   return true;
 }
 
@@ -536,47 +575,6 @@ namespace {
 // align_clusters() does it but with every small matrix on the stack: its general path costs a
 // dozen heap blocks per cluster, and this runs for six clusters and two older solutions at
 // every speed (measured: a tenth of the sweep).
-// Four-wide and eight-wide vectors for the loops below (GCC's vector extensions: AVX-512 or
-// AVX2 registers in the clones that target them, pairs of SSE2 registers otherwise). The
-// clones are chosen once, at load time, by the CPU (target_clones); they may contract a
-// product and a sum into one FMA, which changes rounding only.
-typedef double v4d __attribute__((vector_size(32)));
-typedef double v8d __attribute__((vector_size(64)));
-
-// out[i][j] = sum_r col_i[r] col_j[r] for i < 4, j < 8: the old cluster columns (0-3) against
-// themselves and against the last solution's (4-7). One vector of a row's eight entries,
-// times each of its first four: no horizontal sums.
-__attribute__((target_clones("avx512f", "avx2", "default"))) void cluster_gram(
-    const double* const (&col)[8], Eigen::Index rows, double (&out)[4][8]) {
-  v8d acc[4] = {};
-  for (Eigen::Index r = 0; r < rows; ++r) {
-    const v8d v = {col[0][r], col[1][r], col[2][r], col[3][r],
-                   col[4][r], col[5][r], col[6][r], col[7][r]};
-    for (int i = 0; i < 4; ++i) acc[i] += v[i] * v;
-  }
-  for (int i = 0; i < 4; ++i)
-    for (int j = 0; j < 8; ++j) out[i][j] = acc[i][j];
-}
-
-// x(:, c) <- x(:, c) t for four columns c, in place (t row-major: t[i] is row i).
-__attribute__((target_clones("avx512f", "avx2", "default"))) void transform_four_columns(
-    double* const (&xc)[4], Eigen::Index rows, const v4d (&t)[4]) {
-  for (Eigen::Index r = 0; r < rows; ++r) {
-    const v4d out = xc[0][r] * t[0] + xc[1][r] * t[1] + xc[2][r] * t[2] + xc[3][r] * t[3];
-    for (int j = 0; j < 4; ++j) xc[j][r] = out[j];
-  }
-}
-
-// w(c, :) <- t w(c, :) for four rows c, in place (tc[k] is column k of t).
-__attribute__((target_clones("avx512f", "avx2", "default"))) void transform_four_rows(
-    double* w, Eigen::Index ld, Eigen::Index cols, const Eigen::Index (&c)[4], const v4d (&tc)[4]) {
-  for (Eigen::Index col = 0; col < cols; ++col) {
-    double* wc = w + col * ld;
-    const v4d out = wc[c[0]] * tc[0] + wc[c[1]] * tc[1] + wc[c[2]] * tc[2] + wc[c[3]] * tc[3];
-    for (int i = 0; i < 4; ++i) wc[c[i]] = out[i];
-  }
-}
-
 void align_pair_of_pairs(MatrixXd& x, MatrixXd& w, const MatrixXd& last,
                          const Eigen::Index (&c)[4]) {
   const double* const col[8] = {x.col(c[0]).data(),    x.col(c[1]).data(),    x.col(c[2]).data(),
@@ -691,85 +689,129 @@ void PencilContinuation::align_clusters(MatrixXd& x, MatrixXd& w) {
   }
 }
 
-// F from the off-diagonal blocks of E (see the top of this file); returns max |F|.
+// F from the off-diagonal blocks of E (see the top of this file); returns max |F|. Blocks i
+// and j share their divisors up to sign and conjugation (|lambda_i - lambda_j| and
+// |conj(lambda_i) - lambda_j| are symmetric in i and j), so each unordered pair of blocks
+// takes one real division for all of its (at most four) denominators: the divisions were most
+// of this function's time.
 double PencilContinuation::newton_correction() {
   const Eigen::Index n = x_.cols();
   f_.setZero(n, n);
-  double largest = 0.0;
-  for (const Eigen::Index si : block_) {
+  const std::size_t nb = block_.size();
+  for (std::size_t bi = 0; bi < nb; ++bi) {
+    const Eigen::Index si = block_[bi];
     const bool pi = member_[static_cast<std::size_t>(si)] != 0;
     const cdouble li = values_(si);
-    for (const Eigen::Index sj : block_) {
-      if (si == sj) continue;
+    const int ci = cluster_[static_cast<std::size_t>(si)];
+    for (std::size_t bj = bi + 1; bj < nb; ++bj) {
+      const Eigen::Index sj = block_[bj];
       const bool pj = member_[static_cast<std::size_t>(sj)] != 0;
       const cdouble lj = values_(sj);
-      const bool same_cluster =
-          cluster_[static_cast<std::size_t>(si)] >= 0 &&
-          cluster_[static_cast<std::size_t>(si)] == cluster_[static_cast<std::size_t>(sj)];
+      const bool same_cluster = ci >= 0 && ci == cluster_[static_cast<std::size_t>(sj)];
       if (!pi && !pj) {
-        if (!same_cluster) f_(si, sj) = -e_(si, sj) / (li.real() - lj.real());
-      } else if (pi && !pj) {
-        const double a = li.real() - lj.real(), b = li.imag(), inv = 1.0 / (a * a + b * b);
-        const double n0 = e_(si, sj), n1 = e_(si + 1, sj);
-        f_(si, sj) = -inv * (a * n0 - b * n1);
-        f_(si + 1, sj) = -inv * (b * n0 + a * n1);
-      } else if (!pi && pj) {
-        const double a = li.real() - lj.real(), b = lj.imag(), inv = 1.0 / (a * a + b * b);
-        const double n0 = e_(si, sj), n1 = e_(si, sj + 1);
-        f_(si, sj) = -inv * (n0 * a - n1 * b);
-        f_(si, sj + 1) = -inv * (n0 * b + n1 * a);
+        if (same_cluster) continue;
+        const double inv = 1.0 / (li.real() - lj.real());
+        f_(si, sj) = -e_(si, sj) * inv;
+        f_(sj, si) = e_(sj, si) * inv;
+      } else if (pi != pj) {
+        // One pair (p, with its block) and one real root (r): the 1 x 2 and 2 x 1 blocks
+        // between them share the divisor |lambda_p - mu_r|^2.
+        const Eigen::Index sp = pi ? si : sj, sr = pi ? sj : si;
+        const cdouble lp = pi ? li : lj;
+        const double mu = pi ? lj.real() : li.real();
+        const double a = lp.real() - mu, b = lp.imag(), inv = 1.0 / (a * a + b * b);
+        // pair row block (sp, sr): F = -(D_p - mu I)^-1 N
+        const double n0 = e_(sp, sr), n1 = e_(sp + 1, sr);
+        f_(sp, sr) = -inv * (a * n0 - b * n1);
+        f_(sp + 1, sr) = -inv * (b * n0 + a * n1);
+        // real row block (sr, sp): F = -N (mu I - D_p)^-1, with mu - Re lambda_p = -a
+        const double m0 = e_(sr, sp), m1 = e_(sr, sp + 1);
+        f_(sr, sp) = inv * (m0 * a + m1 * b);
+        f_(sr, sp + 1) = inv * (m1 * a - m0 * b);
       } else {
-        const double n00 = e_(si, sj), n01 = e_(si, sj + 1), n10 = e_(si + 1, sj),
-                     n11 = e_(si + 1, sj + 1);
-        // Within a cluster the commuting part is left alone: diagonalise_clusters() has
-        // made it zero up to rounding, and the gap would only amplify that rounding.
-        const cdouble plus =
-            same_cluster ? cdouble(0.0)
-                         : quotient(cdouble(-0.5 * (n00 + n11), -0.5 * (n01 - n10)), li - lj);
-        const cdouble minus =
-            quotient(cdouble(-0.5 * (n00 - n11), -0.5 * (n01 + n10)), std::conj(li) - lj);
-        f_(si, sj) = plus.real() + minus.real();
-        f_(si, sj + 1) = plus.imag() + minus.imag();
-        f_(si + 1, sj) = -plus.imag() + minus.imag();
-        f_(si + 1, sj + 1) = plus.real() - minus.real();
+        // Two pairs: divisors lambda_i - lambda_j (the commuting parts; its negative for the
+        // block (j, i)) and conj(lambda_i) - lambda_j (the anticommuting parts; for (j, i)
+        // conj(lambda_j) - lambda_i = -conj of it).
+        const cdouble plus_d = li - lj, minus_d = std::conj(li) - lj;
+        const double np = std::norm(plus_d), nm = std::norm(minus_d);
+        const double inv = 1.0 / (np * nm);
+        const double ip = nm * inv, im = np * inv;  // 1 / |plus_d|^2, 1 / |minus_d|^2
+        auto block = [&](Eigen::Index r, Eigen::Index c, cdouble pd, cdouble md) {
+          const double n00 = e_(r, c), n01 = e_(r, c + 1), n10 = e_(r + 1, c),
+                       n11 = e_(r + 1, c + 1);
+          // Within a cluster the commuting part is left alone: diagonalise_clusters() has
+          // made it zero up to rounding, and the gap would only amplify that rounding.
+          const cdouble plus =
+              same_cluster ? cdouble(0.0)
+                           : cdouble(-0.5 * (n00 + n11), -0.5 * (n01 - n10)) * std::conj(pd) * ip;
+          const cdouble minus =
+              cdouble(-0.5 * (n00 - n11), -0.5 * (n01 + n10)) * std::conj(md) * im;
+          f_(r, c) = plus.real() + minus.real();
+          f_(r, c + 1) = plus.imag() + minus.imag();
+          f_(r + 1, c) = -plus.imag() + minus.imag();
+          f_(r + 1, c + 1) = plus.real() - minus.real();
+        };
+        block(si, sj, plus_d, minus_d);
+        block(sj, si, -plus_d, -std::conj(minus_d));
       }
     }
   }
-  for (Eigen::Index j = 0; j < n; ++j) {
-    for (Eigen::Index i = 0; i < n; ++i) {
-      const double v = std::abs(f_(i, j));
-      if (!(v <= largest)) largest = v;  // NaN propagates as "largest"
-    }
+  double largest = 0.0;
+  const double* f = f_.data();
+  for (Eigen::Index i = 0; i < n * n; ++i) {
+    const double v = std::abs(f[i]);
+    if (!(v <= largest)) largest = v;  // NaN propagates as "largest"
   }
   return largest;
 }
 
 // Each block's columns scaled to unit Frobenius norm (a real scalar keeps the canonical form).
-void PencilContinuation::normalise_columns() {
-  for (const Eigen::Index s : block_) {
+void PencilContinuation::normalise_columns(bool measured) {
+  for (std::size_t k = 0; k < block_.size(); ++k) {
+    const Eigen::Index s = block_[k];
     const Eigen::Index m = member_[static_cast<std::size_t>(s)] == 0 ? 1 : 2;
-    const double norm = x_.middleCols(s, m).norm();
+    const double norm = measured ? block_norms_[k] : x_.middleCols(s, m).norm();
     if (!(norm > 0.0)) continue;
     x_.middleCols(s, m) /= norm;
     w_.middleRows(s, m) *= norm;
   }
 }
 
-// With P = A X and Q = B X current: R = P D + Q per block.
+// With P = A X and Q = B X current: R = P D + Q per block (D the block's 1 x 1 or canonical
+// 2 x 2, written out: no temporaries). Each block's ||X_b|| is kept for normalise_columns().
 void PencilContinuation::measure_residual(double na, double nb) {
   residual_ = 0.0;
-  for (const Eigen::Index s : block_) {
+  block_norms_.resize(block_.size());
+  const Eigen::Index rows = p_.rows();
+  for (std::size_t k = 0; k < block_.size(); ++k) {
+    const Eigen::Index s = block_[k];
     const cdouble l = values_(s);
-    double r = 0.0;
+    double r2 = 0.0, x2 = 0.0;
     if (member_[static_cast<std::size_t>(s)] == 0) {
-      r = (p_.col(s) * l.real() + q_.col(s)).norm();
+      const double* p = p_.col(s).data();
+      const double* q = q_.col(s).data();
+      const double* x = x_.col(s).data();
+      for (Eigen::Index i = 0; i < rows; ++i) {
+        const double v = p[i] * l.real() + q[i];
+        r2 += v * v;
+        x2 += x[i] * x[i];
+      }
     } else {
-      Eigen::Matrix2d d;
-      d << l.real(), l.imag(), -l.imag(), l.real();
-      r = (p_.middleCols(s, 2) * d + q_.middleCols(s, 2)).norm();
+      const double al = l.real(), be = l.imag();
+      const double *p0 = p_.col(s).data(), *p1 = p_.col(s + 1).data();
+      const double *q0 = q_.col(s).data(), *q1 = q_.col(s + 1).data();
+      const double *x0 = x_.col(s).data(), *x1 = x_.col(s + 1).data();
+      for (Eigen::Index i = 0; i < rows; ++i) {
+        const double v0 = al * p0[i] - be * p1[i] + q0[i];
+        const double v1 = be * p0[i] + al * p1[i] + q1[i];
+        r2 += v0 * v0 + v1 * v1;
+        x2 += x0[i] * x0[i] + x1[i] * x1[i];
+      }
     }
-    const Eigen::Index m = member_[static_cast<std::size_t>(s)] == 0 ? 1 : 2;
-    const double denom = (std::abs(l) * na + nb) * x_.middleCols(s, m).norm();
+    const double xn = std::sqrt(x2);
+    block_norms_[k] = xn;
+    const double denom = (std::abs(l) * na + nb) * xn;
+    const double r = std::sqrt(r2);
     const double rel = denom > 0.0 ? r / denom : r;
     if (!(rel <= residual_)) residual_ = rel;
   }
@@ -824,7 +866,7 @@ ContinuationStatus PencilContinuation::compute(const MatrixXd& a, const MatrixXd
     back_to_last();  // the last good solution, for a restart decision by the caller
     return status_;
   }
-  normalise_columns();
+  normalise_columns(true);  // newton() measured the residual of this very X last
   // Older solutions are only a prediction's points while their columns mean what this one's
   // do: after a pair split or a merge the sweep goes on from this solution alone.
   const bool keep_history = resumed && !structure_changed_;

@@ -98,10 +98,10 @@ class PencilContinuation {
   bool diagonalise_real_cluster(const std::vector<Eigen::Index>& members);
   bool newton(const MatrixXd& a, const MatrixXd& b);
   double newton_correction();
-  void normalise_columns();
+  void normalise_columns(bool measured);  // measured: by measure_residual()'s norms
   void measure_residual(double norm_a, double norm_b);
 
-  MatrixXd x_, w_, p_, q_, e_, f_, tmp_;
+  MatrixXd x_, w_, p_, q_, e_, f_, tmp_, st_;
   MatrixXd gather_, gram_;                              // align_clusters' work space
   MatrixXd x_last_, w_last_, x_previous_, w_previous_;  // for the prediction
   MatrixXd x_earlier_, w_earlier_;                      // the solution before x_previous_
@@ -111,6 +111,7 @@ class PencilContinuation {
   std::vector<int> member_, member_last_;
   std::vector<Eigen::Index> block_, block_last_;  // first column of each block (1 or 2 columns)
   std::vector<Eigen::Index> scratch_blocks_;
+  std::vector<double> block_norms_;  // ||X_b|| per block at the last measure_residual()
   VectorXcd values_last_;
   bool structure_changed_ = false;
   bool steps_small_ = false;  // the last Newton step was small: the blocks are the pencil's  // a
