@@ -117,26 +117,33 @@ struct ContinuedSolver::State {
         for (Eigen::Index i = 0; i < m->rows(); ++i) (*m)(i, j) *= s(i) * s(j);
     }
   }
-  void truck_modes(double speed);
+  // Segment 1's truck into `d`; false when the continuation could not take it and segment 1
+  // ran as it is (d then a whole new ComponentData).
+  bool truck_modes(double speed, numeric::ComponentData& d);
+  // Segment 2 keeps every truck mode in segment 1's order (the default): the truck's modes
+  // are then stored straight into `edited` once a first edit has set its mode numbers.
+  bool truck_kept_whole = false, edited_once = false;
+  numeric::FreeStateCache truck_cache;  // M and K do not change with the speed
 };
 
 // Segment 1 for the truck at this speed, its pencil continued; the modes stored as segment 1
 // stores them (normalised, in mode order), so that segment 2 keeps the same ones.
-void ContinuedSolver::State::truck_modes(double speed) {
+bool ContinuedSolver::State::truck_modes(double speed, numeric::ComponentData& d) {
   const deck::Component t = build_truck(model.vehicle(), speed);
-  numeric::free_state_pencil(t, truck_a, truck_b);
+  numeric::free_state_pencil(t, truck_a, truck_b, truck_cache);
   if (!(truck_started && continue_from_last(truck, truck_a, truck_b))) {
     truck_started = start(truck, truck_a, truck_b);
   }
-  numeric::ComponentData& d = file[0];
-  numeric::store_input(d, t);
   if (truck_started) {
+    numeric::store_input(d, t);
     numeric::store_modes(d, truck.eigenvalues(), truck.eigenvectors(), truck.pair_members(),
                          std::vector<bool>(static_cast<std::size_t>(truck.size()), false));
-  } else {  // the continuation cannot hold this truck: segment 1 as it is
-    diag::Sink sink;
-    d = numeric::compute_component_modes(t, deck::Origins{}, sink);
+    return true;
   }
+  // the continuation cannot hold this truck: segment 1 as it is
+  diag::Sink sink;
+  d = numeric::compute_component_modes(t, deck::Origins{}, sink);
+  return false;
 }
 
 std::optional<std::vector<ModeSample>> ContinuedSolver::State::solve(double speed) {
@@ -148,11 +155,20 @@ std::optional<std::vector<ModeSample>> ContinuedSolver::State::solve(double spee
   earlier_speed = previous_speed;
   previous_speed = last_speed;
   last_speed = speed;
-  truck_modes(speed);
   diag::Sink sink;
   const deck::Origins none;
-  auto kept = numeric::edit_modes(file, model.edit_step(), none, sink);
-  for (std::size_t i = 0; i < kept.size(); ++i) edited[i] = std::move(kept[i]);
+  const bool direct = truck_kept_whole && edited_once;
+  const bool continued = truck_modes(speed, direct ? edited[0] : file[0]);
+  if (direct && !continued) file[0] = edited[0];  // segment 1's own result, through segment 2
+  if (!direct || !continued) {
+    auto kept = numeric::edit_modes(file, model.edit_step(), none, sink);
+    for (std::size_t i = 0; i < kept.size(); ++i) edited[i] = std::move(kept[i]);
+    const auto& s2 = model.edit_step();
+    truck_kept_whole = s2.nmode2[0] == file[0].mode_count() && !s2.modes.empty();
+    for (int k = 0; truck_kept_whole && k < s2.nmode2[0]; ++k)
+      truck_kept_whole = s2.modes[0][static_cast<std::size_t>(k)] == k + 1;
+    edited_once = true;
+  }
   if (!coupling) coupling = numeric::couple(edited, model.synthesis_step(), none, sink);
   if (!plan) {
     plan.emplace(*coupling);

@@ -66,10 +66,11 @@ bool AssemblyPlan::read(Part& p, const Part* first) {
     read_state_form(p, c);
   }
   p.z = instance_basis(p.instance, p.e, p.psi, independent_);
+  p.zt = p.z.transpose();  // once for both shares (a transposed operand is copied per call)
   multiply_into(p.ak, p.z, p.tmp);
-  multiply_transposed_into(p.z, p.tmp, p.a_local);
+  multiply_into(p.zt, p.tmp, p.a_local);
   multiply_into(p.bk, p.z, p.tmp);
-  multiply_transposed_into(p.z, p.tmp, p.b_local);
+  multiply_into(p.zt, p.tmp, p.b_local);
 
   // Phi times each half of Z_k: the instance's rows of U and L.
   const int n = p.instance.ordered, nj = static_cast<int>(p.phi.rows());

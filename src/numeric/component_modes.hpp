@@ -18,6 +18,17 @@ void store_input(ComponentData& out, const deck::Component& c);
 // PHI_f^T (M, C, K) PHI_f in the state form of state_form.hpp.
 void free_state_pencil(const deck::Component& c, MatrixXd& a, MatrixXd& b);
 
+// The same for a component called again with the PHI, M and K of the last call (a speed
+// sweep's truck, whose speed changes C alone): PHI_f^T M PHI_f and PHI_f^T K PHI_f are kept
+// in the cache and formed again only when PHI, M or K differ. Every product is the one above,
+// so the pencil has its bits.
+struct FreeStateCache {
+  MatrixXd phi, mass, stiffness;  // the inputs of the kept products
+  int first_free = -1;
+  MatrixXd phi_f, mff, kff;
+};
+void free_state_pencil(const deck::Component& c, MatrixXd& a, MatrixXd& b, FreeStateCache& cache);
+
 // Stores a solution of that pencil into `out` as segment 1 does: every mode normalised so
 // that its lower half's component of largest modulus is exactly 1, each conjugate pair's
 // second member set to the exact conjugate of the first, infinite roots dropped (counted),

@@ -80,14 +80,41 @@ void store_input(ComponentData& out, const deck::Component& c) {
   out.phi = c.phi;
 }
 
+namespace {
+
+MatrixXd free_columns(const deck::Component& c) {
+  return view(c.phi).middleCols(c.ncon + c.nrigs, c.nfree);
+}
+
+MatrixXd free_part(const MatrixXd& phi_f, const deck::Matrix& x) {
+  return phi_f.transpose() * view(x) * phi_f;
+}
+
+bool same(const MatrixXd& kept, const deck::Matrix& x) {
+  const auto v = view(x);
+  return kept.rows() == v.rows() && kept.cols() == v.cols() && kept == v;
+}
+
+}  // namespace
+
 void free_state_pencil(const deck::Component& c, MatrixXd& a, MatrixXd& b) {
-  const auto phi = view(c.phi);
-  const Eigen::Index nf = c.nfree, first_free = c.ncon + c.nrigs;
-  const MatrixXd phi_f = phi.middleCols(first_free, nf);
-  const MatrixXd mff = phi_f.transpose() * view(c.amass) * phi_f;
-  const MatrixXd cff = phi_f.transpose() * view(c.damp) * phi_f;
-  const MatrixXd kff = phi_f.transpose() * view(c.stiff) * phi_f;
-  build_state_form(mff, cff, kff, a, b);
+  const MatrixXd phi_f = free_columns(c);
+  build_state_form(free_part(phi_f, c.amass), free_part(phi_f, c.damp), free_part(phi_f, c.stiff),
+                   a, b);
+}
+
+void free_state_pencil(const deck::Component& c, MatrixXd& a, MatrixXd& b, FreeStateCache& cache) {
+  if (!(same(cache.phi, c.phi) && same(cache.mass, c.amass) && same(cache.stiffness, c.stiff) &&
+        cache.first_free == c.ncon + c.nrigs && cache.phi_f.cols() == c.nfree)) {
+    cache.phi = view(c.phi);
+    cache.first_free = c.ncon + c.nrigs;
+    cache.mass = view(c.amass);
+    cache.stiffness = view(c.stiff);
+    cache.phi_f = free_columns(c);
+    cache.mff = free_part(cache.phi_f, c.amass);
+    cache.kff = free_part(cache.phi_f, c.stiff);
+  }
+  build_state_form(cache.mff, free_part(cache.phi_f, c.damp), cache.kff, a, b);
 }
 
 void store_modes(ComponentData& out, const VectorXcd& values, MatrixXcd vectors,
