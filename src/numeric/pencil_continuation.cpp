@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 
 #include "numeric/gemm.hpp"
@@ -23,21 +24,30 @@ namespace dynalist::numeric {
 
 namespace {
 
-// m(:, s:s+1) <- m(:, s:s+1) * t and m(s:s+1, :) <- t * m(s:s+1, :), in place.
-void transform_columns(MatrixXd& m, Eigen::Index s, const Eigen::Matrix2d& t) {
-  double* c0 = m.col(s).data();
-  double* c1 = m.col(s + 1).data();
-  for (Eigen::Index r = 0; r < m.rows(); ++r) {
+// m(:, s:s+1) <- m(:, s:s+1) * t and m(s:s+1, :) <- t * m(s:s+1, :), in place: per pair
+// block at every Newton step (canonical_pair), so cloned for the wider registers (the row
+// loop vectorises; the column loop is two adjacent entries per column).
+__attribute__((target_clones("avx512f", "avx2", "default"))) void transform_two_columns(
+    double* c0, double* c1, Eigen::Index rows, double t00, double t01, double t10, double t11) {
+  for (Eigen::Index r = 0; r < rows; ++r) {
     const double a = c0[r], b = c1[r];
-    c0[r] = a * t(0, 0) + b * t(1, 0);
-    c1[r] = a * t(0, 1) + b * t(1, 1);
+    c0[r] = a * t00 + b * t10;
+    c1[r] = a * t01 + b * t11;
   }
 }
+void transform_columns(MatrixXd& m, Eigen::Index s, const Eigen::Matrix2d& t) {
+  transform_two_columns(m.col(s).data(), m.col(s + 1).data(), m.rows(), t(0, 0), t(0, 1), t(1, 0),
+                        t(1, 1));
+}
 void transform_rows(MatrixXd& m, Eigen::Index s, const Eigen::Matrix2d& t) {
-  for (Eigen::Index c = 0; c < m.cols(); ++c) {
-    const double a = m(s, c), b = m(s + 1, c);
-    m(s, c) = t(0, 0) * a + t(0, 1) * b;
-    m(s + 1, c) = t(1, 0) * a + t(1, 1) * b;
+  typedef double v2d __attribute__((vector_size(16)));
+  const v2d c0 = {t(0, 0), t(1, 0)}, c1 = {t(0, 1), t(1, 1)};
+  double* p = m.data() + s;
+  const Eigen::Index ld = m.rows();
+  for (Eigen::Index c = 0; c < m.cols(); ++c, p += ld) {
+    const v2d out = p[0] * c0 + p[1] * c1;
+    p[0] = out[0];
+    p[1] = out[1];
   }
 }
 
@@ -138,18 +148,25 @@ typedef double v4d __attribute__((vector_size(32)));
 typedef double v8d __attribute__((vector_size(64)));
 
 // out[i][j] = sum_r col_i[r] col_j[r] for i < 4, j < 8: the old cluster columns (0-3) against
-// themselves and against the last solution's (4-7). One vector of a row's eight entries,
-// times each of its first four: no horizontal sums.
+// themselves and against the last solution's (4-7). Each a dot product in four-wide pieces
+// (a vector of one row's eight entries cost more to gather than the products it fed).
 __attribute__((target_clones("avx512f", "avx2", "default"))) void cluster_gram(
     const double* const (&col)[8], Eigen::Index rows, double (&out)[4][8]) {
-  v8d acc[4] = {};
-  for (Eigen::Index r = 0; r < rows; ++r) {
-    const v8d v = {col[0][r], col[1][r], col[2][r], col[3][r],
-                   col[4][r], col[5][r], col[6][r], col[7][r]};
-    for (int i = 0; i < 4; ++i) acc[i] += v[i] * v;
+  const Eigen::Index whole = rows - rows % 4;
+  for (int i = 0; i < 4; ++i) {
+    for (int j = 0; j < 8; ++j) {
+      v4d acc = {};
+      for (Eigen::Index r = 0; r < whole; r += 4) {
+        v4d a, b;
+        std::memcpy(&a, col[i] + r, sizeof a);
+        std::memcpy(&b, col[j] + r, sizeof b);
+        acc += a * b;
+      }
+      double sum = (acc[0] + acc[1]) + (acc[2] + acc[3]);
+      for (Eigen::Index r = whole; r < rows; ++r) sum += col[i][r] * col[j][r];
+      out[i][j] = sum;
+    }
   }
-  for (int i = 0; i < 4; ++i)
-    for (int j = 0; j < 8; ++j) out[i][j] = acc[i][j];
 }
 
 // x(:, c) <- x(:, c) t for four columns c, in place (t row-major: t[i] is row i).

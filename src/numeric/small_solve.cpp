@@ -6,38 +6,57 @@
 
 namespace dynalist::numeric {
 
-bool small_solve(MatrixXd a, MatrixXd& b) {
-  const Eigen::Index n = a.rows(), k = b.cols();
-  if (a.cols() != n || b.rows() != n) throw std::invalid_argument("small_solve: shapes differ");
+namespace {
+
+// The elimination's loops on raw columns, cloned for the wider registers (its row loops are
+// contiguous and independent, which GCC vectorises).
+__attribute__((target_clones("avx512f", "avx2", "default"))) bool eliminate(double* a,
+                                                                            Eigen::Index n,
+                                                                            double* b,
+                                                                            Eigen::Index k) {
+  auto at = [n](double* m, Eigen::Index r, Eigen::Index c) -> double& { return m[c * n + r]; };
   for (Eigen::Index c = 0; c < n; ++c) {
     Eigen::Index p = c;
     for (Eigen::Index r = c + 1; r < n; ++r)
-      if (std::abs(a(r, c)) > std::abs(a(p, c))) p = r;
-    const double pivot = a(p, c);
+      if (std::abs(at(a, r, c)) > std::abs(at(a, p, c))) p = r;
+    const double pivot = at(a, p, c);
     if (!(std::abs(pivot) > 0.0) || !std::isfinite(pivot)) return false;
     if (p != c) {
-      for (Eigen::Index j = c; j < n; ++j) std::swap(a(c, j), a(p, j));
-      for (Eigen::Index j = 0; j < k; ++j) std::swap(b(c, j), b(p, j));
+      for (Eigen::Index j = c; j < n; ++j) std::swap(at(a, c, j), at(a, p, j));
+      for (Eigen::Index j = 0; j < k; ++j) std::swap(at(b, c, j), at(b, p, j));
     }
     const double inv = 1.0 / pivot;
-    for (Eigen::Index r = c + 1; r < n; ++r) a(r, c) *= inv;  // the multipliers, column c of L
+    double* l = a + c * n;  // column c: below the pivot, the multipliers (column c of L)
+    for (Eigen::Index r = c + 1; r < n; ++r) l[r] *= inv;
     for (Eigen::Index j = c + 1; j < n; ++j) {
-      const double u = a(c, j);
-      for (Eigen::Index r = c + 1; r < n; ++r) a(r, j) -= a(r, c) * u;
+      double* col = a + j * n;
+      const double u = col[c];
+      for (Eigen::Index r = c + 1; r < n; ++r) col[r] -= l[r] * u;
     }
     for (Eigen::Index j = 0; j < k; ++j) {
-      const double u = b(c, j);
-      for (Eigen::Index r = c + 1; r < n; ++r) b(r, j) -= a(r, c) * u;
+      double* col = b + j * n;
+      const double u = col[c];
+      for (Eigen::Index r = c + 1; r < n; ++r) col[r] -= l[r] * u;
     }
   }
   for (Eigen::Index j = 0; j < k; ++j) {  // back substitution, U x = y
+    double* col = b + j * n;
     for (Eigen::Index c = n - 1; c >= 0; --c) {
-      const double v = b(c, j) / a(c, c);
-      b(c, j) = v;
-      for (Eigen::Index r = 0; r < c; ++r) b(r, j) -= a(r, c) * v;
+      const double v = col[c] / at(a, c, c);
+      col[c] = v;
+      const double* u = a + c * n;
+      for (Eigen::Index r = 0; r < c; ++r) col[r] -= u[r] * v;
     }
   }
   return true;
+}
+
+}  // namespace
+
+bool small_solve(MatrixXd a, MatrixXd& b) {
+  const Eigen::Index n = a.rows(), k = b.cols();
+  if (a.cols() != n || b.rows() != n) throw std::invalid_argument("small_solve: shapes differ");
+  return eliminate(a.data(), n, b.data(), k);
 }
 
 }  // namespace dynalist::numeric
