@@ -892,8 +892,8 @@ ContinuationStatus PencilContinuation::compute(const MatrixXd& a, const MatrixXd
     x_earlier_.swap(x_previous_);
     w_earlier_.swap(w_previous_);
   }
-  x_previous_ = x_last_;
-  w_previous_ = w_last_;
+  x_previous_.swap(x_last_);  // x_last_ is written afresh by the next compute()
+  w_previous_.swap(w_last_);
   have_previous_ = keep_history;
   status_ = ContinuationStatus::converged;
   return status_;
