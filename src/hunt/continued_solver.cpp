@@ -93,9 +93,16 @@ struct ContinuedSolver::State {
   double earlier = 0.0;  // (V_previous - V_earlier) / (V_last - V_previous), for its parabola
   int qz_starts = 0, newton_iterations = 0;
 
-  // QZ on (a, b), then one polishing Newton pass; false if the continuation cannot take it.
+  // A fresh start: the standard eigenproblem of -A^-1 B (dgeev, half QZ's cost), or QZ on
+  // (a, b) where that cannot seed or its polish does not converge, then one polishing Newton
+  // pass; false if the continuation cannot take it.
   bool start(numeric::PencilContinuation& c, const MatrixXd& a, const MatrixXd& b) {
     ++qz_starts;
+    if (c.start(a, b)) {
+      const bool ok = c.compute(a, b) == ContinuationStatus::converged;
+      newton_iterations += c.iterations();
+      if (ok) return true;
+    }
     numeric::RealGeneralizedEigenSolver qz;
     if (numeric::solve_pencil(qz, a, b, true) != numeric::EigenStatus::ok) return false;
     if (!c.start(qz, a)) return false;

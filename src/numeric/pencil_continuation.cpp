@@ -20,6 +20,11 @@
 
 #include "numeric/gemm.hpp"
 
+extern "C" void dgeev_(const char* jobvl, const char* jobvr, const int* n, double* a,
+                       const int* lda, double* wr, double* wi, double* vl, const int* ldvl,
+                       double* vr, const int* ldvr, double* work, const int* lwork, int* info,
+                       std::size_t, std::size_t);
+
 namespace dynalist::numeric {
 
 namespace {
@@ -213,10 +218,57 @@ bool PencilContinuation::start(const RealGeneralizedEigenSolver& qz, const Matri
   x_ = qz.packed_eigenvectors();
   values_ = qz.eigenvalues();
   member_.assign(static_cast<std::size_t>(n), 0);
+  for (int j = 0; j < n; ++j) member_[static_cast<std::size_t>(j)] = qz.pair_member(j);
+  return seed(a);
+}
+
+// The standard eigenproblem of -A^-1 B by LAPACK's dgeev: Hessenberg QR on one matrix costs
+// about half of QZ on the pair (measured on the sweep's 28-state pencil), and its vectors are
+// only a starting point here, polished by compute() to the residual tolerance like QZ's.
+bool PencilContinuation::start(const MatrixXd& a, const MatrixXd& b) {
+  status_ = ContinuationStatus::not_started;
+  const int n = static_cast<int>(a.rows());
+  if (a.cols() != n || b.rows() != n || b.cols() != n) {
+    throw std::invalid_argument("PencilContinuation::start: A and B differ in order");
+  }
+  if (n == 0) return false;
+  lu_.compute(a);
+  if (!(std::abs(lu_.determinant()) > 0.0) || !(lu_.rcond() > 1e-13)) return false;
+  MatrixXd m = -lu_.solve(b);  // (lambda A + B) x = 0  <=>  M x = lambda x
+  if (!m.allFinite()) return false;
+  VectorXd wr(n), wi(n);
+  x_.resize(n, n);
+  const char jobvl = 'N', jobvr = 'V';
+  const int ldvl = 1;
+  int info = 0, lwork = -1;
+  double query = 0.0, dummy = 0.0;
+  dgeev_(&jobvl, &jobvr, &n, m.data(), &n, wr.data(), wi.data(), &dummy, &ldvl, x_.data(), &n,
+         &query, &lwork, &info, 1, 1);
+  lwork = std::max(static_cast<int>(query), 4 * n);
+  std::vector<double> work(static_cast<std::size_t>(lwork));
+  dgeev_(&jobvl, &jobvr, &n, m.data(), &n, wr.data(), wi.data(), &dummy, &ldvl, x_.data(), &n,
+         work.data(), &lwork, &info, 1, 1);
+  if (info != 0) return false;
+  values_.resize(n);
+  member_.assign(static_cast<std::size_t>(n), 0);
+  for (int j = 0; j < n; ++j) {
+    values_(j) = cdouble(wr(j), wi(j));
+    if (wi(j) > 0.0 && j + 1 < n) {  // LAPACK's packing: (Re, Im), the conjugate next
+      member_[static_cast<std::size_t>(j)] = 1;
+      member_[static_cast<std::size_t>(j + 1)] = -1;
+      ++j;
+      values_(j) = cdouble(wr(j), wi(j));
+    }
+  }
+  return seed(a);
+}
+
+// From X, the eigenvalues and the pattern of pairs just set: the blocks, W = (A X)^-1.
+bool PencilContinuation::seed(const MatrixXd& a) {
+  const auto n = static_cast<int>(x_.cols());
   block_.clear();
   for (int j = 0; j < n; ++j) {
-    member_[static_cast<std::size_t>(j)] = qz.pair_member(j);
-    if (qz.pair_member(j) >= 0) block_.push_back(j);
+    if (member_[static_cast<std::size_t>(j)] >= 0) block_.push_back(j);
   }
   p_.noalias() = a * x_;
   Eigen::PartialPivLU<MatrixXd> lu(p_);
@@ -714,6 +766,11 @@ void PencilContinuation::align_clusters(MatrixXd& x, MatrixXd& w) {
 double PencilContinuation::newton_correction() {
   const Eigen::Index n = x_.cols();
   f_.setZero(n, n);
+  double largest = 0.0;  // of every entry written; the others are zero
+  auto put = [&](Eigen::Index r, Eigen::Index c, double v) {
+    f_(r, c) = v;
+    if (!(std::abs(v) <= largest)) largest = std::abs(v);  // NaN propagates as "largest"
+  };
   const std::size_t nb = block_.size();
   for (std::size_t bi = 0; bi < nb; ++bi) {
     const Eigen::Index si = block_[bi];
@@ -728,8 +785,8 @@ double PencilContinuation::newton_correction() {
       if (!pi && !pj) {
         if (same_cluster) continue;
         const double inv = 1.0 / (li.real() - lj.real());
-        f_(si, sj) = -e_(si, sj) * inv;
-        f_(sj, si) = e_(sj, si) * inv;
+        put(si, sj, -e_(si, sj) * inv);
+        put(sj, si, e_(sj, si) * inv);
       } else if (pi != pj) {
         // One pair (p, with its block) and one real root (r): the 1 x 2 and 2 x 1 blocks
         // between them share the divisor |lambda_p - mu_r|^2.
@@ -739,12 +796,12 @@ double PencilContinuation::newton_correction() {
         const double a = lp.real() - mu, b = lp.imag(), inv = 1.0 / (a * a + b * b);
         // pair row block (sp, sr): F = -(D_p - mu I)^-1 N
         const double n0 = e_(sp, sr), n1 = e_(sp + 1, sr);
-        f_(sp, sr) = -inv * (a * n0 - b * n1);
-        f_(sp + 1, sr) = -inv * (b * n0 + a * n1);
+        put(sp, sr, -inv * (a * n0 - b * n1));
+        put(sp + 1, sr, -inv * (b * n0 + a * n1));
         // real row block (sr, sp): F = -N (mu I - D_p)^-1, with mu - Re lambda_p = -a
         const double m0 = e_(sr, sp), m1 = e_(sr, sp + 1);
-        f_(sr, sp) = inv * (m0 * a + m1 * b);
-        f_(sr, sp + 1) = inv * (m1 * a - m0 * b);
+        put(sr, sp, inv * (m0 * a + m1 * b));
+        put(sr, sp + 1, inv * (m1 * a - m0 * b));
       } else {
         // Two pairs: divisors lambda_i - lambda_j (the commuting parts; its negative for the
         // block (j, i)) and conj(lambda_i) - lambda_j (the anticommuting parts; for (j, i)
@@ -763,21 +820,15 @@ double PencilContinuation::newton_correction() {
                            : cdouble(-0.5 * (n00 + n11), -0.5 * (n01 - n10)) * std::conj(pd) * ip;
           const cdouble minus =
               cdouble(-0.5 * (n00 - n11), -0.5 * (n01 + n10)) * std::conj(md) * im;
-          f_(r, c) = plus.real() + minus.real();
-          f_(r, c + 1) = plus.imag() + minus.imag();
-          f_(r + 1, c) = -plus.imag() + minus.imag();
-          f_(r + 1, c + 1) = plus.real() - minus.real();
+          put(r, c, plus.real() + minus.real());
+          put(r, c + 1, plus.imag() + minus.imag());
+          put(r + 1, c, -plus.imag() + minus.imag());
+          put(r + 1, c + 1, plus.real() - minus.real());
         };
         block(si, sj, plus_d, minus_d);
         block(sj, si, -plus_d, -std::conj(minus_d));
       }
     }
-  }
-  double largest = 0.0;
-  const double* f = f_.data();
-  for (Eigen::Index i = 0; i < n * n; ++i) {
-    const double v = std::abs(f[i]);
-    if (!(v <= largest)) largest = v;  // NaN propagates as "largest"
   }
   return largest;
 }

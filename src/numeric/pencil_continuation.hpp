@@ -41,6 +41,10 @@ class PencilContinuation {
   // Seeds from a QZ solution of the pencil (a, b): `qz` solved solve_pencil(qz, a, b, true).
   // Returns false when QZ found infinite roots (the continuation needs A non-singular).
   bool start(const RealGeneralizedEigenSolver& qz, const MatrixXd& a);
+  // Seeds from the standard eigenproblem of -A^-1 B instead (LAPACK dgeev), about half QZ's
+  // cost; false when A is singular or nearly (rcond below 1e-13) or dgeev fails. Like QZ's,
+  // the seed is polished by the next compute().
+  bool start(const MatrixXd& a, const MatrixXd& b);
 
   // Refines the held decomposition for the pencil (a, b), of the order start() was given.
   // extrapolate != 0: first a prediction from the last converged solutions, extrapolate being
@@ -85,6 +89,7 @@ class PencilContinuation {
 
  private:
   // false if a pair's block has real eigenvalues; clustered_only: the clusters' blocks only
+  bool seed(const MatrixXd& a);
   bool canonical_blocks(bool clustered_only = false);
   bool canonical_pair(Eigen::Index s);
   bool split_pair(Eigen::Index s);

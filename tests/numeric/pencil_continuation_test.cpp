@@ -295,5 +295,34 @@ TEST(PencilContinuation, SplitsANearRealPairIntoTwoRealRoots) {
   EXPECT_EQ(far.compute(across.a, across.b), ContinuationStatus::not_converged);
 }
 
+// The cheaper seed, the standard eigenproblem of -A^-1 B (dgeev): once polished by compute()
+// it gives QZ's roots with residuals at the tolerance, and it refuses a singular A.
+TEST(PencilContinuation, StartsFromTheStandardEigenproblem) {
+  std::mt19937 rng(31);
+  MatrixXd m, c, k;
+  structure(12, rng, m, c, k);
+  const Pencil p = state_pencil(m, c, k);
+  PencilContinuation cont;
+  ASSERT_TRUE(cont.start(p.a, p.b));
+  ASSERT_EQ(cont.compute(p.a, p.b), ContinuationStatus::converged);
+  EXPECT_LT(worst_root_error(cont.eigenvalues(), qz_roots(p)), 1e-12);
+  EXPECT_LE(cont.residual(), PencilContinuation::residual_tolerance_default);
+  int pairs = 0;
+  for (int j = 0; j < cont.size(); ++j) pairs += cont.pair_member(j) == 1;
+  EXPECT_EQ(pairs, 12);  // lightly damped: every root in a pair
+  // And it continues from there like a QZ seed.
+  c *= 1.01;
+  const Pencil next = state_pencil(m, c, k);
+  ASSERT_EQ(cont.compute(next.a, next.b), ContinuationStatus::converged);
+  EXPECT_LT(worst_root_error(cont.eigenvalues(), qz_roots(next)), 1e-12);
+
+  MatrixXd singular = p.a;
+  singular.row(3).setZero();
+  singular.col(3).setZero();
+  PencilContinuation refused;
+  EXPECT_FALSE(refused.start(singular, p.b));
+  EXPECT_EQ(refused.status(), ContinuationStatus::not_started);
+}
+
 }  // namespace
 }  // namespace dynalist::numeric
