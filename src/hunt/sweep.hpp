@@ -57,7 +57,7 @@ enum class SweepSolver { continuation, qz };
 inline constexpr std::size_t sweep_chunk = 100;
 
 struct SweepStats {
-  int qz_starts = 0;          // QZ solutions of the continuation (truck and system)
+  int qz_starts = 0;          // fresh starts of the continuation (truck and system; dgeev or QZ)
   int newton_iterations = 0;  // Newton steps of the continuation
 };
 

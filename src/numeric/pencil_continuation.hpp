@@ -16,9 +16,11 @@
 // D_i F_ij - F_ij D_j = -E_ij (closed forms, see the .cpp). Quadratic convergence while the
 // perturbation is small against the gaps between eigenvalues; roots closer than that (the
 // near-double roots of two identical trucks) form clusters that Newton converges as a whole and
-// that are then separated by a small eigenproblem of their own. It reports not_converged
-// rather than guess when it is not (a root moving too far, two roots too close, a pair
-// turning into two real roots, a singular A): the caller then restarts from QZ.
+// that are then separated by a small eigenproblem of their own. A pair whose block comes to
+// have real eigenvalues is split into two real roots, and two adjacent real roots whose
+// cluster block has complex ones are merged into a pair, once the steps are small. It
+// reports not_converged rather than guess when it is not (a root moving too far, two roots
+// too close, a pair right at its split point, a singular A): the caller then starts afresh.
 #pragma once
 
 #include <vector>

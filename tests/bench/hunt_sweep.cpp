@@ -19,7 +19,8 @@ const std::vector<double>& speeds() {
 
 // The sweep alone (what the numpy script times), on 1 or 2 threads, with the default
 // continuation (BM_HuntSweep1000) and with QZ at every speed (BM_HuntSweep1000Qz, the 1974
-// procedure): qz_starts and newton counters say how much of the work QZ still did.
+// procedure): the qz_starts (fresh starts: dgeev seeds, QZ where those fail) and newton
+// counters say how much work the continuation still did from scratch.
 void sweep(benchmark::State& state, SweepSolver solver) {
   const VehicleModel model(tvs14_vehicle(), -1);
   const int threads = static_cast<int>(state.range(0));
