@@ -9,9 +9,13 @@ eigenvectors, infinite roots dropped, eigenvectors rebuilt from the velocity hal
 spatial coordinates and normalised, roots sorted by descending modulus). 1000 speeds from
 50 to 1548.5 ft/s, one thread.
 
-Usage: tools/bench-hunt-numpy.py [--speeds N] [--cxx build/bench/hunt_sweep]
-With --cxx it also runs the C++ benchmark and prints the ratio.
+Usage: tools/bench-hunt-numpy.py [--speeds N] [--cxx build/bench/hunt_sweep] [--rounds R]
+With --cxx it also runs the C++ benchmark and prints the ratio. With --rounds R (and --cxx)
+it alternates the numpy sweep and the C++ sweeps R times and prints each side's minimum and
+median and the ratio of the medians: on a machine whose speed drifts within minutes, one
+numpy run and one C++ run can fall in different phases.
 """
+import statistics
 import argparse
 import json
 import subprocess
@@ -160,14 +164,46 @@ def synthesize(v, body_ordered):
     return lam_s[order], u[:, order]
 
 
+def interleaved(args, speeds, body):
+    """numpy, then the C++ continuation sweeps (1 and 2 threads), args.rounds times."""
+    times = {"numpy": [], "1": [], "2": []}
+    for _ in range(args.rounds):
+        t0 = time.perf_counter()
+        for v in speeds:
+            synthesize(v, body)
+        times["numpy"].append((time.perf_counter() - t0) * 1e3)
+        out = subprocess.run([args.cxx, "--benchmark_filter=BM_HuntSweep1000/",
+                              "--benchmark_format=json", "--benchmark_min_time=0.3"],
+                             check=True, capture_output=True, text=True).stdout
+        for b in json.loads(out)["benchmarks"]:
+            ms = b["real_time"] if b["time_unit"] == "ms" else b["real_time"] / 1e6
+            times[b["run_name"].split("/")[1]].append(ms)
+    numpy_med = statistics.median(times["numpy"])
+    print(f"{args.rounds} rounds, ms for {len(speeds)} speeds:")
+    for name, label in (("numpy", "numpy/scipy"), ("1", "C++ continuation, 1 thread"),
+                        ("2", "C++ continuation, 2 threads")):
+        t = times[name]
+        line = f"{label}: min {min(t):.1f}, median {statistics.median(t):.1f}, max {max(t):.1f}"
+        if name != "numpy":
+            line += f"; median ratio numpy/C++ = {numpy_med / statistics.median(t):.1f}x"
+        print(line)
+    return 0
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--speeds", type=int, default=1000)
     ap.add_argument("--cxx", help="the C++ benchmark binary (build/bench/hunt_sweep)")
+    ap.add_argument("--rounds", type=int, default=0,
+                    help="alternate numpy and C++ this many times (needs --cxx)")
     args = ap.parse_args()
     speeds = 50.0 + 1.5 * np.arange(args.speeds)
     body = tuple(x for x in (np.diag([MB, IB]), np.zeros((2, 2)), np.zeros((2, 2))))
     synthesize(450.0, body)  # warm up
+    if args.rounds > 0:
+        if not args.cxx:
+            ap.error("--rounds needs --cxx")
+        return interleaved(args, speeds, body)
     t0 = time.perf_counter()
     largest = []
     for v in speeds:
