@@ -46,21 +46,13 @@ std::vector<cdouble> mode_shape(const MatrixXd& upper, const MatrixXd& lower, Ei
   std::vector<cdouble> out(static_cast<std::size_t>(n));
   for (Eigen::Index r = 0; r < n; ++r)
     out[static_cast<std::size_t>(r)] = packed_entry(half, r, j, member);
-  double largest = 0.0;
-  for (const cdouble& x : out) largest = std::max(largest, std::norm(x));
-  // As numeric::normalised: hypot only for the candidates within 1e-12 of the largest square.
-  const bool squares_exact = largest > 1e-290 && largest < 1e290;
-  std::size_t at = 0;
-  double best = -1.0;
-  for (std::size_t r = 0; r < out.size(); ++r) {
-    if (squares_exact && !(std::norm(out[r]) >= largest * (1.0 - 1e-12))) continue;
-    if (std::abs(out[r]) > best) best = std::abs(out[r]), at = r;
-  }
-  dominant = static_cast<int>(at);
-  if (best > 0.0) {
-    const cdouble inverse = 1.0 / out[at];
+  const Eigen::Index at = numeric::dominant_component(out.data(), n);
+  dominant = at < 0 ? 0 : static_cast<int>(at);
+  if (at >= 0) {
+    const auto d = static_cast<std::size_t>(at);
+    const cdouble inverse = 1.0 / out[d];
     for (auto& x : out) x *= inverse;
-    out[at] = cdouble(1.0, 0.0);
+    out[d] = cdouble(1.0, 0.0);
   }
   return out;
 }

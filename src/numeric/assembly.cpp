@@ -185,19 +185,25 @@ VectorXcd rebuild(const VectorXcd& upper, const VectorXcd& lower, cdouble lambda
 // the largest: the first largest modulus is among them (both are accurate to a few ulps), so
 // the choice is the one a hypot of every component makes, at a fraction of the cost (the sweep
 // normalises every mode at every speed). Squares that underflow or overflow take every hypot.
-std::vector<cdouble> normalised(const VectorXcd& u, int& dominant) {
+Eigen::Index dominant_component(const cdouble* u, Eigen::Index n) {
   double largest = 0.0;
-  for (Eigen::Index i = 0; i < u.size(); ++i) largest = std::max(largest, std::norm(u(i)));
+  for (Eigen::Index i = 0; i < n; ++i) largest = std::max(largest, std::norm(u[i]));
   const bool squares_exact = largest > 1e-290 && largest < 1e290;
   Eigen::Index at = 0;
   double best = -1.0;
-  for (Eigen::Index i = 0; i < u.size(); ++i) {
-    if (squares_exact && !(std::norm(u(i)) >= largest * (1.0 - 1e-12))) continue;
-    if (std::abs(u(i)) > best) best = std::abs(u(i)), at = i;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    if (squares_exact && !(std::norm(u[i]) >= largest * (1.0 - 1e-12))) continue;
+    if (std::abs(u[i]) > best) best = std::abs(u[i]), at = i;
   }
+  return best > 0.0 ? at : -1;
+}
+
+std::vector<cdouble> normalised(const VectorXcd& u, int& dominant) {
+  const Eigen::Index found = dominant_component(u.data(), u.size());
+  const Eigen::Index at = found < 0 ? 0 : found;
   std::vector<cdouble> out(u.data(), u.data() + u.size());
   dominant = static_cast<int>(at);
-  if (best > 0.0) {
+  if (found >= 0) {
     const cdouble pivot = u(at);
     for (auto& x : out) x /= pivot;
     out[static_cast<std::size_t>(at)] = cdouble(1.0, 0.0);

@@ -94,5 +94,9 @@ VectorXcd packed_column(const MatrixXd& x, Eigen::Index j, int member);
 // Normalised on the component of largest modulus (the first such), set to exactly 1;
 // `dominant` receives its index.
 std::vector<cdouble> normalised(const VectorXcd& u, int& dominant);
+// The index normalised() scales to 1: the first component of largest modulus, the hypot taken
+// only of components whose square is within 1e-12 of the largest (see normalised()); -1 when
+// every component is zero.
+Eigen::Index dominant_component(const cdouble* u, Eigen::Index n);
 
 }  // namespace dynalist::numeric

@@ -144,13 +144,12 @@ Eigen::Matrix2cd inverse_2x2(const Eigen::Matrix2cd& h) {
   return out;
 }
 
-// Four-wide and eight-wide vectors for the cluster loops (align_pair_of_pairs,
-// diagonalise_pair_of_pairs) (GCC's vector extensions: AVX-512 or
-// AVX2 registers in the clones that target them, pairs of SSE2 registers otherwise). The
-// clones are chosen once, at load time, by the CPU (target_clones); they may contract a
-// product and a sum into one FMA, which changes rounding only.
+// Four-wide vectors for the cluster loops (align_pair_of_pairs, diagonalise_pair_of_pairs):
+// GCC's vector extensions, AVX-512 or AVX2 registers in the clones that target them, pairs of
+// SSE2 registers otherwise. The clones are chosen once, at load time, by the CPU
+// (target_clones); they may contract a product and a sum into one FMA, which changes rounding
+// only.
 typedef double v4d __attribute__((vector_size(32)));
-typedef double v8d __attribute__((vector_size(64)));
 
 // out[i][j] = sum_r col_i[r] col_j[r] for i < 4, j < 8: the old cluster columns (0-3) against
 // themselves and against the last solution's (4-7). Each a dot product in four-wide pieces
@@ -192,6 +191,42 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) void transform_four
     for (int i = 0; i < 4; ++i) wc[c[i]] = out[i];
   }
 }
+
+// A change of four columns c of X-like matrices (X <- X T) and of the same four rows of
+// W-like ones (W <- T^-1 W), T and T^-1 held as the vectors the loops above take.
+struct FourChange {
+  v4d rows_of_t[4], cols_of_ti[4];
+  FourChange(const Eigen::Matrix4d& t, const Eigen::Matrix4d& ti) {
+    for (int i = 0; i < 4; ++i) {
+      rows_of_t[i] = v4d{t(i, 0), t(i, 1), t(i, 2), t(i, 3)};
+      cols_of_ti[i] = v4d{ti(0, i), ti(1, i), ti(2, i), ti(3, i)};
+    }
+  }
+  void columns(MatrixXd& m, const Eigen::Index (&c)[4]) const {
+    double* const mc[4] = {m.col(c[0]).data(), m.col(c[1]).data(), m.col(c[2]).data(),
+                           m.col(c[3]).data()};
+    transform_four_columns(mc, m.rows(), rows_of_t);
+  }
+  void rows(MatrixXd& m, const Eigen::Index (&c)[4]) const {
+    transform_four_rows(m.data(), m.rows(), m.cols(), c, cols_of_ti);
+  }
+};
+
+// A pair's 2 x 2 diagonal block of E at (s, s): its entries, the mean of its diagonal and
+// the discriminant d^2 + g01 g10 (d half the diagonal's difference), negative exactly when
+// the block's eigenvalues are complex, alpha +- i sqrt(-discriminant).
+struct PairBlock {
+  double g00, g01, g10, g11, alpha, discriminant;
+  PairBlock(const MatrixXd& e, Eigen::Index s)
+      : g00(e(s, s)),
+        g01(e(s, s + 1)),
+        g10(e(s + 1, s)),
+        g11(e(s + 1, s + 1)),
+        alpha(0.5 * (g00 + g11)) {
+    const double d = 0.5 * (g00 - g11);
+    discriminant = d * d + g01 * g10;
+  }
+};
 
 }  // namespace
 
@@ -345,9 +380,9 @@ bool PencilContinuation::canonical_blocks(bool clustered_only) {
 }
 
 bool PencilContinuation::canonical_pair(Eigen::Index s) {
-  const double g00 = e_(s, s), g01 = e_(s, s + 1), g10 = e_(s + 1, s), g11 = e_(s + 1, s + 1);
-  const double alpha = 0.5 * (g00 + g11), d = 0.5 * (g00 - g11);
-  const double beta2 = -(d * d + g01 * g10);
+  const PairBlock g(e_, s);
+  const double g00 = g.g00, g01 = g.g01, g10 = g.g10, g11 = g.g11, alpha = g.alpha;
+  const double beta2 = -g.discriminant;
   if (!(beta2 > 0.0)) {  // the pair has become two real roots, or the iterate is still rough
     const bool near_double = member_last_.size() == member_.size() &&
                              member_last_[static_cast<std::size_t>(s)] == 1 &&
@@ -383,11 +418,11 @@ bool PencilContinuation::canonical_pair(Eigen::Index s) {
 // meet on the real axis, or a near-double real root that rounding had made a pair): its two
 // columns become the real eigenvectors t+-, each scaled to unit length, and the pair two real
 // roots. False when they are nearly parallel (too close to the point where the roots meet,
-// the step too long): the caller then restarts from QZ as before.
+// the step too long): the caller then starts afresh, as before.
 bool PencilContinuation::split_pair(Eigen::Index s) {
-  const double g00 = e_(s, s), g01 = e_(s, s + 1), g10 = e_(s + 1, s), g11 = e_(s + 1, s + 1);
-  const double alpha = 0.5 * (g00 + g11), d = 0.5 * (g00 - g11);
-  const double root = std::sqrt(std::max(0.0, d * d + g01 * g10));
+  const PairBlock g(e_, s);
+  const double g00 = g.g00, g01 = g.g01, g10 = g.g10, g11 = g.g11, alpha = g.alpha;
+  const double root = std::sqrt(std::max(0.0, g.discriminant));
   Eigen::Matrix2d t;
   for (int l = 0; l < 2; ++l) {
     const double mu = l == 0 ? alpha + root : alpha - root;
@@ -424,9 +459,7 @@ bool PencilContinuation::merge_reals(Eigen::Index s) {
   block_.erase(std::find(block_.begin(), block_.end(), s + 1));
   cluster_[static_cast<std::size_t>(s)] = cluster_[static_cast<std::size_t>(s + 1)] = -1;
   structure_changed_ = true;
-  const double g00 = e_(s, s), g01 = e_(s, s + 1), g10 = e_(s + 1, s), g11 = e_(s + 1, s + 1);
-  const double d = 0.5 * (g00 - g11);
-  if (!(-(d * d + g01 * g10) > 0.0)) return false;
+  if (!(PairBlock(e_, s).discriminant < 0.0)) return false;  // not (or no longer) complex
   return canonical_pair(s);
 }
 
@@ -543,18 +576,9 @@ bool PencilContinuation::diagonalise_pair_of_pairs(Eigen::Index s0, Eigen::Index
   write_real_form(c, t);
   write_real_form(inverse_2x2(c), ti);
   const Eigen::Index cols[4] = {s0, s0 + 1, s1, s1 + 1};
-  v4d rows_of_t[4], cols_of_ti[4];
-  for (int i = 0; i < 4; ++i) {
-    rows_of_t[i] = v4d{t(i, 0), t(i, 1), t(i, 2), t(i, 3)};
-    cols_of_ti[i] = v4d{ti(0, i), ti(1, i), ti(2, i), ti(3, i)};
-  }
-  for (MatrixXd* m : {&x_, &e_}) {
-    double* const mc[4] = {m->col(cols[0]).data(), m->col(cols[1]).data(), m->col(cols[2]).data(),
-                           m->col(cols[3]).data()};
-    transform_four_columns(mc, m->rows(), rows_of_t);
-  }
-  for (MatrixXd* m : {&w_, &e_})
-    transform_four_rows(m->data(), m->rows(), m->cols(), cols, cols_of_ti);
+  const FourChange change(t, ti);
+  for (MatrixXd* m : {&x_, &e_}) change.columns(*m, cols);
+  for (MatrixXd* m : {&w_, &e_}) change.rows(*m, cols);
   return true;
 }
 
@@ -669,15 +693,9 @@ void align_pair_of_pairs(MatrixXd& x, MatrixXd& w, const MatrixXd& last,
   Eigen::Matrix4d t, ti;
   write_real_form(rc, t);
   write_real_form(rci, ti);
-  v4d rows_of_t[4], cols_of_ti[4];
-  for (int i = 0; i < 4; ++i) {
-    rows_of_t[i] = v4d{t(i, 0), t(i, 1), t(i, 2), t(i, 3)};
-    cols_of_ti[i] = v4d{ti(0, i), ti(1, i), ti(2, i), ti(3, i)};
-  }
-  double* const xc[4] = {x.col(c[0]).data(), x.col(c[1]).data(), x.col(c[2]).data(),
-                         x.col(c[3]).data()};
-  transform_four_columns(xc, x.rows(), rows_of_t);                   // X_old,C <- X_old,C R
-  transform_four_rows(w.data(), w.rows(), w.cols(), c, cols_of_ti);  // W_old,C <- R^-1 W_old,C
+  const FourChange change(t, ti);
+  change.columns(x, c);  // X_old,C <- X_old,C R
+  change.rows(w, c);     // W_old,C <- R^-1 W_old,C
 }
 
 }  // namespace

@@ -90,8 +90,9 @@ class PencilContinuation {
   void set_residual_tolerance(double t) { residual_tolerance_ = t; }
 
  private:
-  // false if a pair's block has real eigenvalues; clustered_only: the clusters' blocks only
   bool seed(const MatrixXd& a);
+  // false if a pair's block cannot be brought to canonical form or split; clustered_only:
+  // the clusters' blocks only
   bool canonical_blocks(bool clustered_only = false);
   bool canonical_pair(Eigen::Index s);
   bool split_pair(Eigen::Index s);
@@ -120,10 +121,9 @@ class PencilContinuation {
   std::vector<Eigen::Index> scratch_blocks_;
   std::vector<double> block_norms_;  // ||X_b|| per block at the last measure_residual()
   VectorXcd values_last_;
-  bool structure_changed_ = false;
-  bool steps_small_ = false;  // the last Newton step was small: the blocks are the pencil's  // a
-                              // pair split or two real roots merged in this compute()
-  std::vector<int> cluster_;  // per column: the cluster of its pair, -1 if none
+  bool structure_changed_ = false;  // a pair split or two real roots merged in this compute()
+  bool steps_small_ = false;        // the last Newton step was small: the blocks are the pencil's
+  std::vector<int> cluster_;        // per column: the cluster of its pair, -1 if none
   std::vector<std::vector<Eigen::Index>> clusters_;
   VectorXcd values_;
   int iterations_ = 0;
