@@ -56,6 +56,17 @@ void transform_rows(MatrixXd& m, Eigen::Index s, const Eigen::Matrix2d& t) {
   }
 }
 
+// m(r0, :), m(r1, :) <- t (m(r0, :); m(r1, :)) for any two rows.
+void transform_two_rows(MatrixXd& m, Eigen::Index r0, Eigen::Index r1, const Eigen::Matrix2d& t) {
+  double* p = m.data();
+  const Eigen::Index ld = m.rows();
+  for (Eigen::Index c = 0; c < m.cols(); ++c, p += ld) {
+    const double a = p[r0], b = p[r1];
+    p[r0] = t(0, 0) * a + t(0, 1) * b;
+    p[r1] = t(1, 0) * a + t(1, 1) * b;
+  }
+}
+
 // The same for any set of columns (rows) and a square t of their number. Plain loops over
 // the k columns (each contiguous) and a stack copy of the old ones: these run per cluster and
 // per Newton step on 28 x 28 matrices, where Eigen's dynamic temporaries cost more than the
@@ -396,7 +407,7 @@ bool PencilContinuation::canonical_pair(Eigen::Index s) {
   const cdouble h0 = lambda - g11, h1 = g10;
   if (std::norm(h0) + std::norm(h1) > std::norm(g0) + std::norm(g1)) g0 = h0, g1 = h1;
   const cdouble c = g0 - cdouble(0.0, 1.0) * g1;
-  if (!(std::abs(c) > 0.0)) return false;
+  if (!(std::norm(c) > 0.0)) return false;  // a squared modulus: no hypot per pair and step
   g0 *= 2.0 / c;
   g1 *= 2.0 / c;
   Eigen::Matrix2d t;
@@ -469,7 +480,11 @@ bool PencilContinuation::merge_reals(Eigen::Index s) {
 void PencilContinuation::find_clusters() {
   const std::size_t n = member_.size();
   cluster_.assign(n, -1);
-  clusters_.clear();
+  // The inner vectors are kept (cleared, not freed): this runs at every Newton step, and
+  // their allocations were a few per cent of the sweep (measured). Empty ones are skipped by
+  // every reader, as merged-away clusters always were.
+  for (auto& c : clusters_) c.clear();
+  std::size_t used = 0;
   for (const Eigen::Index si : block_) {
     for (const Eigen::Index sj : block_) {
       // Pairs cluster with pairs, real roots with real roots.
@@ -486,8 +501,9 @@ void PencilContinuation::find_clusters() {
       int& ci = cluster_[static_cast<std::size_t>(si)];
       int& cj = cluster_[static_cast<std::size_t>(sj)];
       if (ci < 0 && cj < 0) {
-        ci = cj = static_cast<int>(clusters_.size());
-        clusters_.push_back({si, sj});
+        ci = cj = static_cast<int>(used);
+        if (used == clusters_.size()) clusters_.emplace_back();
+        clusters_[used++].assign({si, sj});
       } else if (ci < 0) {
         ci = cj;
         clusters_[static_cast<std::size_t>(cj)].push_back(si);
@@ -519,18 +535,21 @@ bool PencilContinuation::diagonalise_clusters() {
       if (!diagonalise_real_cluster(members)) return false;
       continue;
     }
-    MatrixXcd h(k, k);
-    for (Eigen::Index i = 0; i < k; ++i) {
-      for (Eigen::Index j = 0; j < k; ++j) {
-        const Eigen::Index si = members[static_cast<std::size_t>(i)];
-        const Eigen::Index sj = members[static_cast<std::size_t>(j)];
-        h(i, j) = 0.5 * cdouble(e_(si, sj) + e_(si + 1, sj + 1), e_(si, sj + 1) - e_(si + 1, sj));
-      }
-    }
-    if (k == 2) {
-      if (!diagonalise_pair_of_pairs(members[0], members[1], h)) return false;
+    auto commuting_part = [&](Eigen::Index i, Eigen::Index j) {
+      const Eigen::Index si = members[static_cast<std::size_t>(i)];
+      const Eigen::Index sj = members[static_cast<std::size_t>(j)];
+      return 0.5 * cdouble(e_(si, sj) + e_(si + 1, sj + 1), e_(si, sj + 1) - e_(si + 1, sj));
+    };
+    if (k == 2) {  // on the stack: this runs per cluster at every Newton step
+      Eigen::Matrix2cd h2;
+      for (Eigen::Index i = 0; i < 2; ++i)
+        for (Eigen::Index j = 0; j < 2; ++j) h2(i, j) = commuting_part(i, j);
+      if (!diagonalise_pair_of_pairs(members[0], members[1], h2)) return false;
       continue;
     }
+    MatrixXcd h(k, k);
+    for (Eigen::Index i = 0; i < k; ++i)
+      for (Eigen::Index j = 0; j < k; ++j) h(i, j) = commuting_part(i, j);
     Eigen::ComplexEigenSolver<MatrixXcd> es(h);
     if (es.info() != Eigen::Success) return false;
     const MatrixXcd c = es.eigenvectors();
@@ -552,7 +571,7 @@ bool PencilContinuation::diagonalise_clusters() {
 // closed forms for its eigenvectors and their inverse; the 4 x 4 real transform is applied in
 // place.
 bool PencilContinuation::diagonalise_pair_of_pairs(Eigen::Index s0, Eigen::Index s1,
-                                                   const MatrixXcd& h) {
+                                                   const Eigen::Matrix2cd& h) {
   const cdouble half = 0.5 * (h(0, 0) - h(1, 1));
   cdouble root = std::sqrt(half * half + h(0, 1) * h(1, 0));
   if (std::real(std::conj(root) * half) < 0.0) root = -root;  // mu0 is the root nearer h00
@@ -586,6 +605,7 @@ bool PencilContinuation::diagonalise_pair_of_pairs(Eigen::Index s0, Eigen::Index
 // directly; false if its roots are not real (two real roots about to become a pair).
 bool PencilContinuation::diagonalise_real_cluster(const std::vector<Eigen::Index>& members) {
   const auto k = static_cast<Eigen::Index>(members.size());
+  if (k == 2) return diagonalise_real_pair(members[0], members[1]);
   MatrixXd h(k, k);
   for (Eigen::Index i = 0; i < k; ++i) {
     for (Eigen::Index j = 0; j < k; ++j) {
@@ -646,6 +666,57 @@ bool PencilContinuation::diagonalise_real_cluster(const std::vector<Eigen::Index
   return true;
 }
 
+// The common real cluster, two roots (a near-double of the twin trucks), as
+// diagonalise_real_cluster() does it but in closed form on the stack: its general path, an
+// EigenSolver and a FullPivLU, cost a dozen heap blocks per call at every Newton step
+// (measured: 4 % of the sweep).
+bool PencilContinuation::diagonalise_real_pair(Eigen::Index s0, Eigen::Index s1) {
+  const double h00 = e_(s0, s0), h01 = e_(s0, s1), h10 = e_(s1, s0), h11 = e_(s1, s1);
+  const double mean = 0.5 * (h00 + h11);
+  const double spread = std::max(std::abs(h00 - mean), std::abs(h11 - mean));
+  const double coupling = std::max(std::abs(h01), std::abs(h10));
+  if (std::max(spread, coupling) <= 1e-10 * std::abs(mean) && coupling <= 1e-13 * std::abs(mean)) {
+    return true;  // already diagonal to rounding (see diagonalise_real_cluster)
+  }
+  const double half = 0.5 * (h00 - h11);
+  const double discriminant = half * half + h01 * h10;
+  if (!std::isfinite(discriminant)) return false;
+  if (discriminant < 0.0) {  // complex roots: two real roots about to become a pair
+    if (steps_small_ && s1 == s0 + 1) return merge_reals(s0);
+    unseparated_ = true;
+    return true;
+  }
+  const double root = std::sqrt(discriminant);
+  // (H - mu I) v = 0: v = (h01, mu - h00) or (mu - h11, h10), whichever is longer; then each
+  // unit eigenvector to the member it resembles most, scaled to 1 there (T near I).
+  auto vector_for = [&](double mu) {
+    const Eigen::Vector2d a(h01, mu - h00), b(mu - h11, h10);
+    const Eigen::Vector2d v = a.squaredNorm() >= b.squaredNorm() ? a : b;
+    return Eigen::Vector2d(v / v.norm());
+  };
+  Eigen::Vector2d v0 = vector_for(mean + root), v1 = vector_for(mean - root);
+  if (std::abs(v1(0)) > std::abs(v0(0))) std::swap(v0, v1);
+  if (!(std::abs(v0(0)) > 0.0) || !(std::abs(v1(1)) > 0.0)) return false;
+  Eigen::Matrix2d t;
+  t.col(0) = v0 / v0(0);
+  t.col(1) = v1 / v1(1);
+  const double det = t(0, 0) * t(1, 1) - t(0, 1) * t(1, 0);
+  Eigen::Matrix2d ti;
+  ti << t(1, 1) / det, -t(0, 1) / det, -t(1, 0) / det, t(0, 0) / det;
+  // The reciprocal condition in the 1-norm (what FullPivLU's rcond() estimates).
+  const double rcond =
+      1.0 / (t.cwiseAbs().colwise().sum().maxCoeff() * ti.cwiseAbs().colwise().sum().maxCoeff());
+  if (!ti.allFinite() || !(rcond > 1e-12)) return false;
+  for (MatrixXd* m : {&x_, &e_}) {
+    transform_two_columns(m->col(s0).data(), m->col(s1).data(), m->rows(), t(0, 0), t(0, 1),
+                          t(1, 0), t(1, 1));
+  }
+  for (MatrixXd* m : {&w_, &e_}) transform_two_rows(*m, s0, s1, ti);
+  values_(s0) = cdouble(e_(s0, s0), 0.0);
+  values_(s1) = cdouble(e_(s1, s1), 0.0);
+  return true;
+}
+
 // A cluster's columns are a basis of its invariant subspace that diagonalise_clusters()
 // chooses anew at every parameter: from one solution to the next that basis turns within the
 // subspace by as much as the roots' tiny gap lets it, so a prediction through the solutions
@@ -698,11 +769,42 @@ void align_pair_of_pairs(MatrixXd& x, MatrixXd& w, const MatrixXd& last,
   change.rows(w, c);     // W_old,C <- R^-1 W_old,C
 }
 
+// The common real cluster, two roots in columns c0 and c1, as align_clusters() does it, with
+// its 2 x 2 least-squares fit in closed form on the stack.
+void align_real_pair(MatrixXd& x, MatrixXd& w, const MatrixXd& last, Eigen::Index c0,
+                     Eigen::Index c1) {
+  const Eigen::Index rows = x.rows();
+  const double *o0 = x.col(c0).data(), *o1 = x.col(c1).data();
+  const double *l0 = last.col(c0).data(), *l1 = last.col(c1).data();
+  double g00 = 0.0, g01 = 0.0, g11 = 0.0, m00 = 0.0, m01 = 0.0, m10 = 0.0, m11 = 0.0;
+  for (Eigen::Index r = 0; r < rows; ++r) {
+    g00 += o0[r] * o0[r];
+    g01 += o0[r] * o1[r];
+    g11 += o1[r] * o1[r];
+    m00 += o0[r] * l0[r];
+    m01 += o0[r] * l1[r];
+    m10 += o1[r] * l0[r];
+    m11 += o1[r] * l1[r];
+  }
+  // R = G^-1 M with G = old^T old, M = old^T last; then X_old,C R and R^-1 W_old,C.
+  const double gd = g00 * g11 - g01 * g01;
+  Eigen::Matrix2d r;
+  r << (g11 * m00 - g01 * m10) / gd, (g11 * m01 - g01 * m11) / gd, (g00 * m10 - g01 * m00) / gd,
+      (g00 * m11 - g01 * m01) / gd;
+  const double rd = r(0, 0) * r(1, 1) - r(0, 1) * r(1, 0);
+  Eigen::Matrix2d ri;
+  ri << r(1, 1) / rd, -r(0, 1) / rd, -r(1, 0) / rd, r(0, 0) / rd;
+  if (!r.allFinite() || !ri.allFinite()) return;
+  transform_two_columns(x.col(c0).data(), x.col(c1).data(), rows, r(0, 0), r(0, 1), r(1, 0),
+                        r(1, 1));
+  transform_two_rows(w, c0, c1, ri);
+}
+
 }  // namespace
 
 void PencilContinuation::align_clusters(MatrixXd& x, MatrixXd& w) {
   const Eigen::Index rows = x.rows(), n = x.cols();
-  std::vector<Eigen::Index> cols;
+  std::vector<Eigen::Index>& cols = scratch_cols_;
   for (const auto& members : clusters_) {
     if (members.size() < 2) continue;
     cols.clear();
@@ -714,6 +816,10 @@ void PencilContinuation::align_clusters(MatrixXd& x, MatrixXd& w) {
     if (k == 4 && member_[static_cast<std::size_t>(cols[0])] != 0) {
       const Eigen::Index c[4] = {cols[0], cols[1], cols[2], cols[3]};
       align_pair_of_pairs(x, w, x_, c);
+      continue;
+    }
+    if (k == 2 && member_[static_cast<std::size_t>(cols[0])] == 0) {
+      align_real_pair(x, w, x_, cols[0], cols[1]);
       continue;
     }
     const int ki = static_cast<int>(k), ri_rows = static_cast<int>(rows);
@@ -896,7 +1002,7 @@ void PencilContinuation::measure_residual(double na, double nb) {
     }
     const double xn = std::sqrt(x2);
     block_norms_[k] = xn;
-    const double denom = (std::abs(l) * na + nb) * xn;
+    const double denom = (std::sqrt(std::norm(l)) * na + nb) * xn;  // |l| without a hypot
     const double r = std::sqrt(r2);
     const double rel = denom > 0.0 ? r / denom : r;
     if (!(rel <= residual_)) residual_ = rel;

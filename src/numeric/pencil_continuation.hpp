@@ -102,8 +102,9 @@ class PencilContinuation {
   void align_clusters(MatrixXd& x, MatrixXd& w);
   void predict(double r, double q);
   bool diagonalise_clusters();
-  bool diagonalise_pair_of_pairs(Eigen::Index s0, Eigen::Index s1, const MatrixXcd& h);
+  bool diagonalise_pair_of_pairs(Eigen::Index s0, Eigen::Index s1, const Eigen::Matrix2cd& h);
   bool diagonalise_real_cluster(const std::vector<Eigen::Index>& members);
+  bool diagonalise_real_pair(Eigen::Index s0, Eigen::Index s1);
   bool newton(const MatrixXd& a, const MatrixXd& b);
   double newton_correction();
   void normalise_columns(bool measured);  // measured: by measure_residual()'s norms
@@ -119,7 +120,8 @@ class PencilContinuation {
   std::vector<int> member_, member_last_;
   std::vector<Eigen::Index> block_, block_last_;  // first column of each block (1 or 2 columns)
   std::vector<Eigen::Index> scratch_blocks_;
-  std::vector<double> block_norms_;  // ||X_b|| per block at the last measure_residual()
+  std::vector<Eigen::Index> scratch_cols_;  // align_clusters' columns of one cluster
+  std::vector<double> block_norms_;         // ||X_b|| per block at the last measure_residual()
   VectorXcd values_last_;
   bool structure_changed_ = false;  // a pair split or two real roots merged in this compute()
   bool steps_small_ = false;        // the last Newton step was small: the blocks are the pencil's
