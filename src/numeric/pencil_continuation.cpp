@@ -408,8 +408,9 @@ bool PencilContinuation::canonical_pair(Eigen::Index s) {
   if (std::norm(h0) + std::norm(h1) > std::norm(g0) + std::norm(g1)) g0 = h0, g1 = h1;
   const cdouble c = g0 - cdouble(0.0, 1.0) * g1;
   if (!(std::norm(c) > 0.0)) return false;  // a squared modulus: no hypot per pair and step
-  g0 *= 2.0 / c;
-  g1 *= 2.0 / c;
+  const cdouble to_two = quotient(cdouble(2.0, 0.0), c);  // not the library's __divdc3
+  g0 *= to_two;
+  g1 *= to_two;
   Eigen::Matrix2d t;
   t << g0.real(), g0.imag(), g1.real(), g1.imag();
   const double det = t.determinant();
@@ -958,15 +959,19 @@ double PencilContinuation::newton_correction() {
 }
 
 // Each block's columns scaled to unit Frobenius norm (a real scalar keeps the canonical form).
+// W's rows are scaled in one pass down its columns rather than row by row (a row of a
+// column-major matrix is a strided walk through all of it).
 void PencilContinuation::normalise_columns(bool measured) {
+  row_scale_.setOnes(x_.cols());
   for (std::size_t k = 0; k < block_.size(); ++k) {
     const Eigen::Index s = block_[k];
     const Eigen::Index m = member_[static_cast<std::size_t>(s)] == 0 ? 1 : 2;
     const double norm = measured ? block_norms_[k] : x_.middleCols(s, m).norm();
     if (!(norm > 0.0)) continue;
     x_.middleCols(s, m) /= norm;
-    w_.middleRows(s, m) *= norm;
+    row_scale_.segment(s, m).setConstant(norm);
   }
+  w_.array().colwise() *= row_scale_.array();
 }
 
 // With P = A X and Q = B X current: R = P D + Q per block (D the block's 1 x 1 or canonical

@@ -122,6 +122,7 @@ class PencilContinuation {
   std::vector<Eigen::Index> scratch_blocks_;
   std::vector<Eigen::Index> scratch_cols_;  // align_clusters' columns of one cluster
   std::vector<double> block_norms_;         // ||X_b|| per block at the last measure_residual()
+  VectorXd row_scale_;                      // normalise_columns' factor per row of W
   VectorXcd values_last_;
   bool structure_changed_ = false;  // a pair split or two real roots merged in this compute()
   bool steps_small_ = false;        // the last Newton step was small: the blocks are the pencil's
