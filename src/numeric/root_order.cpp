@@ -98,7 +98,15 @@ std::vector<int> print_order(const std::vector<cdouble>& roots) {
   const std::size_t n = roots.size();
   std::vector<int> p = identity(n);
   std::vector<double> mod(n), key(n);
-  for (std::size_t i = 0; i < n; ++i) mod[i] = std::abs(roots[i]);
+  // The moduli only sort and find the runs of close ones; within a run the keys (exact) decide.
+  // A square root of the squared modulus is within an ulp of the hypot, and a run boundary is
+  // a relative 4e-9 apart, where two keys are already in the moduli's order: the same result
+  // as hypots, without one per root (the sweep orders its roots at every speed). Squares that
+  // could underflow or overflow take the hypot.
+  for (std::size_t i = 0; i < n; ++i) {
+    const double n2 = std::norm(roots[i]);
+    mod[i] = n2 > 1e-290 && n2 < 1e290 ? std::sqrt(n2) : std::abs(roots[i]);
+  }
   // Sorts [first, last) by key, formatting each member's key once.
   auto sort_by_key = [&](std::vector<int>::iterator first, std::vector<int>::iterator last) {
     for (auto it = first; it != last; ++it) {

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <string>
 
+#include "numeric/assembly.hpp"
 #include "numeric/component_modes.hpp"
 #include "numeric/eigen_bridge.hpp"
 #include "numeric/generalized_eigen.hpp"
@@ -52,15 +53,13 @@ void check_component(const deck::Component& c, const deck::Origins& origins, dia
 }
 
 // Scales v so that its lower half's component of largest modulus is exactly 1.
+// The component is chosen as a hypot of each would choose it (dominant_component: hypots only
+// of the near-largest squares), since the sweep normalises the truck's modes at every speed.
 void normalise_mode(Eigen::Ref<VectorXcd> v) {
   const Eigen::Index half = v.size() / 2;
-  Eigen::Index at = half;
-  double best = -1.0;
-  for (Eigen::Index i = half; i < v.size(); ++i) {
-    const double m = std::abs(v(i));
-    if (m > best) best = m, at = i;
-  }
-  if (best <= 0.0) return;
+  const Eigen::Index found = dominant_component(v.data() + half, v.size() - half);
+  if (found < 0) return;
+  const Eigen::Index at = half + found;
   const cdouble pivot = v(at);
   v /= pivot;
   v(at) = cdouble(1.0, 0.0);
