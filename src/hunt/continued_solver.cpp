@@ -36,13 +36,18 @@ cdouble packed_entry(const MatrixXd& x, Eigen::Index r, Eigen::Index j, int memb
 // rebuild's division by lambda is left out, since the normalisation cancels it, and the
 // scaling is one reciprocal of the pivot: a complex division per component was a few per cent
 // of the sweep. Equal to the segments' shape to rounding (the sweep-against-QZ tests).
+bool upper_is_zero(const MatrixXd& upper, Eigen::Index j, int member) {
+  bool zero = true;
+  for (Eigen::Index r = 0; r < upper.rows() && zero; ++r)
+    zero = packed_entry(upper, r, j, member) == cdouble(0.0);
+  return zero;
+}
+
+// `lower` is read only where upper_is_zero().
 std::vector<cdouble> mode_shape(const MatrixXd& upper, const MatrixXd& lower, Eigen::Index j,
                                 int member, int& dominant) {
   const Eigen::Index n = upper.rows();
-  bool upper_zero = true;
-  for (Eigen::Index r = 0; r < n && upper_zero; ++r)
-    upper_zero = packed_entry(upper, r, j, member) == cdouble(0.0);
-  const MatrixXd& half = upper_zero ? lower : upper;
+  const MatrixXd& half = upper_is_zero(upper, j, member) ? lower : upper;
   std::vector<cdouble> out(static_cast<std::size_t>(n));
   for (Eigen::Index r = 0; r < n; ++r)
     out[static_cast<std::size_t>(r)] = packed_entry(half, r, j, member);
@@ -217,7 +222,14 @@ std::optional<std::vector<ModeSample>> ContinuedSolver::State::solve(double spee
   // segment 3 rebuilds them (numeric/assembly.hpp), through the plan's maps.
   v = scale.asDiagonal() * system.packed_eigenvectors();
   numeric::multiply_into(plan->upper_map(), v, upper);
-  numeric::multiply_into(plan->lower_map(), v, lower);
+  // The displacement half only where some output mode has no velocity half (none on the
+  // TVS car: one product of two per speed).
+  bool need_lower = false;
+  for (int j = 0; j < system.size() && !need_lower; ++j) {
+    const int member = system.pair_member(j);
+    need_lower = member >= 0 && upper_is_zero(upper, j, member);
+  }
+  if (need_lower) numeric::multiply_into(plan->lower_map(), v, lower);
   const VectorXcd& values = system.eigenvalues();
   std::vector<ModeSample> modes;
   std::vector<cdouble> lambdas;
