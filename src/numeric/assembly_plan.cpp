@@ -67,18 +67,49 @@ bool AssemblyPlan::read(Part& p, const Part* first) {
   }
   p.z = instance_basis(p.instance, p.e, p.psi, independent_);
   p.zt = p.z.transpose();  // once for both shares (a transposed operand is copied per call)
-  multiply_into(p.ak, p.z, p.tmp);
-  multiply_into(p.zt, p.tmp, p.a_local);
-  multiply_into(p.bk, p.z, p.tmp);
-  multiply_into(p.zt, p.tmp, p.b_local);
-
-  // Phi times each half of Z_k: the instance's rows of U and L.
   const int n = p.instance.ordered, nj = static_cast<int>(p.phi.rows());
   const int zc = static_cast<int>(p.z.cols()), zr = static_cast<int>(p.z.rows());
-  p.up.resize(nj, zc);
-  p.low.resize(nj, zc);
-  small_dgemm('N', 'N', nj, zc, n, 1.0, p.phi.data(), nj, p.z.data(), zr, 0.0, p.up.data(), nj);
-  small_dgemm('N', 'N', nj, zc, n, 1.0, p.phi.data(), nj, p.z.data() + n, zr, 0.0, p.low.data(),
+  // Z_k = [Z_e | Z_psi]: the constraint columns (E_k's, per instance) and the mode columns
+  // (Psi_k's, the same for every instance of the component). Another instance's products in
+  // the mode columns are this one's: only the constraint columns and rows are formed anew.
+  // Each element of a product is the same sum in the same order whichever columns are formed
+  // with it, so the pencil has the bits of the whole products.
+  const int ce = 2 * independent_;  // Z_e's columns
+  const bool share = first != nullptr && first->z.rows() == zr && first->z.cols() == zc;
+  const int cols = share ? ce : zc;  // the columns formed here: Z_e's first, then Z_psi's
+  auto product_pair = [&](const MatrixXd& k, MatrixXd& kz, MatrixXd& local, const MatrixXd* kz0,
+                          const MatrixXd* local0) {
+    if (share) {
+      kz = *kz0;
+      local = *local0;
+    } else {
+      kz.resize(zr, zc);
+      local.resize(zc, zc);
+    }
+    // K Z's first `cols` columns, then Z^T (K Z) in those columns (every row) and, when
+    // sharing, in Z_e's rows of the mode columns.
+    small_dgemm('N', 'N', zr, cols, zr, 1.0, k.data(), zr, p.z.data(), zr, 0.0, kz.data(), zr);
+    small_dgemm('N', 'N', zc, cols, zr, 1.0, p.zt.data(), zc, kz.data(), zr, 0.0, local.data(), zc);
+    if (share && zc > ce) {
+      small_dgemm('N', 'N', ce, zc - ce, zr, 1.0, p.zt.data(), zc, kz.data() + ce * zr, zr, 0.0,
+                  local.data() + ce * zc, zc);
+    }
+  };
+  product_pair(p.ak, p.akz, p.a_local, share ? &first->akz : nullptr,
+               share ? &first->a_local : nullptr);
+  product_pair(p.bk, p.bkz, p.b_local, share ? &first->bkz : nullptr,
+               share ? &first->b_local : nullptr);
+
+  // Phi times each half of Z_k: the instance's rows of U and L (the mode columns shared too).
+  if (share) {
+    p.up = first->up;
+    p.low = first->low;
+  } else {
+    p.up.resize(nj, zc);
+    p.low.resize(nj, zc);
+  }
+  small_dgemm('N', 'N', nj, cols, n, 1.0, p.phi.data(), nj, p.z.data(), zr, 0.0, p.up.data(), nj);
+  small_dgemm('N', 'N', nj, cols, n, 1.0, p.phi.data(), nj, p.z.data() + n, zr, 0.0, p.low.data(),
               nj);
   for (std::size_t l = 0; l < p.global.size(); ++l) {
     const int g = p.global[l];

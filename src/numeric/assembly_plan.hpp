@@ -50,7 +50,7 @@ class AssemblyPlan {
   struct Part {
     Instance instance;
     int eta_offset = 0, modes = 0;
-    MatrixXd e, psi, z, zt, ak, bk, a_local, b_local, tmp, up, low;
+    MatrixXd e, psi, z, zt, ak, bk, akz, bkz, a_local, b_local, tmp, up, low;  // akz = A_k Z_k
     MatrixXd phi, mass, damping, stiffness, mo, co, ko;  // the inputs last read, PHI^T X PHI
     std::vector<int> global;                             // local coordinate -> system coordinate
   };
