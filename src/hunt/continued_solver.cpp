@@ -233,6 +233,8 @@ std::optional<std::vector<ModeSample>> ContinuedSolver::State::solve(double spee
   const VectorXcd& values = system.eigenvalues();
   std::vector<ModeSample> modes;
   std::vector<cdouble> lambdas;
+  modes.reserve(static_cast<std::size_t>(system.size()));  // no regrowth per speed
+  lambdas.reserve(static_cast<std::size_t>(system.size()));
   for (int j = 0; j < system.size(); ++j) {
     const int member = system.pair_member(j);
     if (member < 0) continue;

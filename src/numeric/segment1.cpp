@@ -128,6 +128,8 @@ void store_modes(ComponentData& out, const VectorXcd& values, MatrixXcd vectors,
   }
   std::vector<cdouble> finite;
   std::vector<int> column;
+  finite.reserve(static_cast<std::size_t>(n));  // one allocation each (the sweep stores the
+  column.reserve(static_cast<std::size_t>(n));  // truck's modes at every speed)
   out.dropped_infinite = 0;
   for (int j = 0; j < n; ++j) {
     if (infinite[static_cast<std::size_t>(j)]) {
