@@ -30,12 +30,8 @@ cdouble packed_entry(const MatrixXd& x, Eigen::Index r, Eigen::Index j, int memb
   return member == 0 ? cdouble(x(r, j), 0.0) : cdouble(x(r, j), x(r, j + 1));
 }
 
-// A root's shape on the spatial coordinates, as segment 3 rebuilds and normalises it
-// (numeric::rebuild, numeric::normalised): the velocity half's rows, or the displacement
-// half's where those are zero, scaled to 1 on the first component of largest modulus. The
-// rebuild's division by lambda is left out, since the normalisation cancels it, and the
-// scaling is one reciprocal of the pivot: a complex division per component was a few per cent
-// of the sweep. Equal to the segments' shape to rounding (the sweep-against-QZ tests).
+// Whether root j's velocity half is zero (a root at zero): its shape is then read off the
+// displacement half.
 bool upper_is_zero(const MatrixXd& upper, Eigen::Index j, int member) {
   bool zero = true;
   for (Eigen::Index r = 0; r < upper.rows() && zero; ++r)
@@ -43,6 +39,12 @@ bool upper_is_zero(const MatrixXd& upper, Eigen::Index j, int member) {
   return zero;
 }
 
+// A root's shape on the spatial coordinates, as segment 3 rebuilds and normalises it
+// (numeric::rebuild, numeric::normalised): the velocity half's rows, or the displacement
+// half's where those are zero, scaled to 1 on the first component of largest modulus. The
+// rebuild's division by lambda is left out, since the normalisation cancels it, and the
+// scaling is one reciprocal of the pivot: a complex division per component was a few per cent
+// of the sweep. Equal to the segments' shape to rounding (the sweep-against-QZ tests).
 // `lower` is read only where upper_is_zero().
 std::vector<cdouble> mode_shape(const MatrixXd& upper, const MatrixXd& lower, Eigen::Index j,
                                 int member, int& dominant) {

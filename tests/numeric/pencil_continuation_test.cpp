@@ -196,6 +196,36 @@ TEST(PencilContinuation, AParabolaThroughThreeSolutionsSavesNewtonSteps) {
   RecordProperty("parabola_steps", steps[1]);
 }
 
+// The same for overdamped twins, whose doubled roots are real (the wheelsets' at low speed),
+// coupled enough (1e-6) that each real cluster is separated anew at every step, in closed form
+// (diagonalise_real_pair), and aligned by its own 2 x 2 least squares (align_real_pair). From
+// the parabola one Newton step and a residual check suffice; roots and residuals as QZ's.
+// Without the alignment the test fails (ten failures: two Newton steps or more).
+TEST(PencilContinuation, AParabolaFollowsRealNearDoubleRoots) {
+  std::mt19937 rng(14);
+  MatrixXd m1, c1, k1;
+  structure(5, rng, m1, c1, k1);
+  c1 *= 4000.0;
+  MatrixXd k = twin(k1);
+  k(0, 5) = k(5, 0) = 1e-6 * k1(0, 0);
+  const MatrixXd m = twin(m1), c = twin(c1), dc = 0.001 * twin(c1);
+  PencilContinuation cont = started(state_pencil(m, c, k));
+  int real_roots = 0;
+  for (int j = 0; j < cont.size(); ++j) real_roots += cont.pair_member(j) == 0;
+  ASSERT_GE(real_roots, 4) << "the structure must have real double roots";
+  for (int step = 1; step <= 30; ++step) {
+    const Pencil p = state_pencil(m, c + step * dc, k);
+    ASSERT_EQ(cont.compute(p.a, p.b, step > 1 ? 1.0 : 0.0, 1.0), ContinuationStatus::converged)
+        << "step " << step;
+    EXPECT_LT(cont.residual(), 1e-12);
+    EXPECT_LT(worst_root_error(cont.eigenvalues(), qz_roots(p)), 1e-9);
+    EXPECT_LT(worst_root_error(qz_roots(p), cont.eigenvalues()), 1e-9);
+    if (step > 3) {
+      EXPECT_LE(cont.iterations(), 2) << "step " << step;
+    }
+  }
+}
+
 // A change of coordinates between two pencils (what a new component basis does to the
 // synthesized pencil): told about it, the continuation converges as if nothing happened.
 TEST(PencilContinuation, FollowsAChangeOfCoordinates) {
