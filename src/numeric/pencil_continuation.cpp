@@ -239,6 +239,27 @@ struct PairBlock {
   }
 };
 
+// A unit eigenvector v of the real 2 x 2 [[g00, g01], [g10, g11]] for its real eigenvalue mu:
+// (G - mu I) v = 0 gives v = (g01, mu - g00) or (mu - g11, g10), whichever is longer. False
+// when both are zero.
+bool unit_eigenvector(double g00, double g01, double g10, double g11, double mu,
+                      Eigen::Vector2d& v) {
+  const Eigen::Vector2d a(g01, mu - g00), b(mu - g11, g10);
+  v = a.squaredNorm() >= b.squaredNorm() ? a : b;
+  const double norm = v.norm();
+  if (!(norm > 0.0)) return false;
+  v /= norm;
+  return true;
+}
+
+// A real cluster's block already diagonal to rounding (a double root of two identical
+// trucks: any basis of its plane is an eigenbasis, and rounding alone may make the block's
+// roots complex): its diagonal's largest distance from the mean and its largest off-diagonal
+// entry against the mean.
+bool diagonal_to_rounding(double spread, double coupling, double mean) {
+  return std::max(spread, coupling) <= 1e-10 * std::abs(mean) && coupling <= 1e-13 * std::abs(mean);
+}
+
 }  // namespace
 
 const char* to_string(ContinuationStatus s) {
@@ -437,13 +458,10 @@ bool PencilContinuation::split_pair(Eigen::Index s) {
   const double root = std::sqrt(std::max(0.0, g.discriminant));
   Eigen::Matrix2d t;
   for (int l = 0; l < 2; ++l) {
-    const double mu = l == 0 ? alpha + root : alpha - root;
-    // (G - mu I) t = 0: t = (g01, mu - g00) or (mu - g11, g10), whichever is longer.
-    Eigen::Vector2d a(g01, mu - g00), b(mu - g11, g10);
-    Eigen::Vector2d v = a.squaredNorm() >= b.squaredNorm() ? a : b;
-    const double norm = v.norm();
-    if (!(norm > 0.0)) return false;
-    t.col(l) = v / norm;
+    Eigen::Vector2d v;
+    if (!unit_eigenvector(g00, g01, g10, g11, l == 0 ? alpha + root : alpha - root, v))
+      return false;
+    t.col(l) = v;
   }
   const double det = t.determinant();
   if (!(std::abs(det) > 1e-8)) return false;
@@ -613,8 +631,6 @@ bool PencilContinuation::diagonalise_real_cluster(const std::vector<Eigen::Index
       h(i, j) = e_(members[static_cast<std::size_t>(i)], members[static_cast<std::size_t>(j)]);
     }
   }
-  // Already diagonal to rounding (a double root of two identical trucks: any basis of its
-  // plane is an eigenbasis, and rounding alone may make the block's roots complex).
   double mean = 0.0;
   for (Eigen::Index i = 0; i < k; ++i) mean += h(i, i);
   mean /= static_cast<double>(k);
@@ -628,9 +644,7 @@ bool PencilContinuation::diagonalise_real_cluster(const std::vector<Eigen::Index
       }
     }
   }
-  if (std::max(spread, coupling) <= 1e-10 * std::abs(mean) && coupling <= 1e-13 * std::abs(mean)) {
-    return true;
-  }
+  if (diagonal_to_rounding(spread, coupling, mean)) return true;
   // Roots a hair apart and a coupling still larger than that (early steps): the block's
   // roots may come out complex. Leave it for a later step; compute() does not accept a
   // solution until every cluster has been separated.
@@ -676,9 +690,7 @@ bool PencilContinuation::diagonalise_real_pair(Eigen::Index s0, Eigen::Index s1)
   const double mean = 0.5 * (h00 + h11);
   const double spread = std::max(std::abs(h00 - mean), std::abs(h11 - mean));
   const double coupling = std::max(std::abs(h01), std::abs(h10));
-  if (std::max(spread, coupling) <= 1e-10 * std::abs(mean) && coupling <= 1e-13 * std::abs(mean)) {
-    return true;  // already diagonal to rounding (see diagonalise_real_cluster)
-  }
+  if (diagonal_to_rounding(spread, coupling, mean)) return true;
   const double half = 0.5 * (h00 - h11);
   const double discriminant = half * half + h01 * h10;
   if (!std::isfinite(discriminant)) return false;
@@ -688,14 +700,12 @@ bool PencilContinuation::diagonalise_real_pair(Eigen::Index s0, Eigen::Index s1)
     return true;
   }
   const double root = std::sqrt(discriminant);
-  // (H - mu I) v = 0: v = (h01, mu - h00) or (mu - h11, h10), whichever is longer; then each
-  // unit eigenvector to the member it resembles most, scaled to 1 there (T near I).
-  auto vector_for = [&](double mu) {
-    const Eigen::Vector2d a(h01, mu - h00), b(mu - h11, h10);
-    const Eigen::Vector2d v = a.squaredNorm() >= b.squaredNorm() ? a : b;
-    return Eigen::Vector2d(v / v.norm());
-  };
-  Eigen::Vector2d v0 = vector_for(mean + root), v1 = vector_for(mean - root);
+  // Each unit eigenvector to the member it resembles most, scaled to 1 there (T near I).
+  Eigen::Vector2d v0, v1;
+  if (!unit_eigenvector(h00, h01, h10, h11, mean + root, v0) ||
+      !unit_eigenvector(h00, h01, h10, h11, mean - root, v1)) {
+    return false;
+  }
   if (std::abs(v1(0)) > std::abs(v0(0))) std::swap(v0, v1);
   if (!(std::abs(v0(0)) > 0.0) || !(std::abs(v1(1)) > 0.0)) return false;
   Eigen::Matrix2d t;
