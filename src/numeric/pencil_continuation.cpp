@@ -164,12 +164,18 @@ typedef double v4d __attribute__((vector_size(32)));
 
 // out[i][j] = sum_r col_i[r] col_j[r] for i < 4, j < 8: the old cluster columns (0-3) against
 // themselves and against the last solution's (4-7). Each a dot product in four-wide pieces
-// (a vector of one row's eight entries cost more to gather than the products it fed).
+// (a vector of one row's eight entries cost more to gather than the products it fed); the
+// old columns' Gram matrix is symmetric, and its lower triangle is the upper one's very sums
+// (the same products in the same order), so it is copied rather than summed again.
 __attribute__((target_clones("avx512f", "avx2", "default"))) void cluster_gram(
     const double* const (&col)[8], Eigen::Index rows, double (&out)[4][8]) {
   const Eigen::Index whole = rows - rows % 4;
   for (int i = 0; i < 4; ++i) {
     for (int j = 0; j < 8; ++j) {
+      if (j < i) {
+        out[i][j] = out[j][i];
+        continue;
+      }
       v4d acc = {};
       for (Eigen::Index r = 0; r < whole; r += 4) {
         v4d a, b;
@@ -740,8 +746,24 @@ bool PencilContinuation::diagonalise_real_pair(Eigen::Index s0, Eigen::Index s1)
 // than the old one, was first order wrong, which left the predictions' error second order
 // whatever their degree (measured: a parabola's first steps 5.5e-6 against a secant's 1.5e-5).
 void PencilContinuation::align_previous_clusters() {
-  align_clusters(x_previous_, w_previous_);
-  if (have_earlier_) align_clusters(x_earlier_, w_earlier_);
+  AlignTargets older;
+  older.add(x_previous_, w_previous_);
+  // The earlier solution was fitted to the previous one's basis by this very alignment at the
+  // last parameter: while the clusters are the same, the previous one's R carries both into
+  // the last one's basis (composed fits: a fit of the earlier one of its own differs only by
+  // the subspaces' motion between the two older solutions, and costs a second Gram matrix per
+  // cluster: measured, 2.3 % of the sweep's instructions for 27 fewer Newton steps, one more
+  // fresh start).
+  const bool carried =
+      have_earlier_ && earlier_in_previous_basis_ && aligned_clusters_ == clusters_;
+  if (carried) older.add(x_earlier_, w_earlier_);
+  align_clusters(older);
+  if (have_earlier_ && !carried) {
+    AlignTargets earlier;
+    earlier.add(x_earlier_, w_earlier_);
+    align_clusters(earlier);
+  }
+  aligned_clusters_ = clusters_;
 }
 
 namespace {
@@ -750,8 +772,9 @@ namespace {
 // align_clusters() does it but with every small matrix on the stack: its general path costs a
 // dozen heap blocks per cluster, and this runs for six clusters and two older solutions at
 // every speed (measured: a tenth of the sweep).
-void align_pair_of_pairs(MatrixXd& x, MatrixXd& w, const MatrixXd& last,
+void align_pair_of_pairs(const AlignTargets& older, const MatrixXd& last,
                          const Eigen::Index (&c)[4]) {
+  const MatrixXd& x = *older.x[0];
   const double* const col[8] = {x.col(c[0]).data(),    x.col(c[1]).data(),    x.col(c[2]).data(),
                                 x.col(c[3]).data(),    last.col(c[0]).data(), last.col(c[1]).data(),
                                 last.col(c[2]).data(), last.col(c[3]).data()};
@@ -776,14 +799,17 @@ void align_pair_of_pairs(MatrixXd& x, MatrixXd& w, const MatrixXd& last,
   write_real_form(rc, t);
   write_real_form(rci, ti);
   const FourChange change(t, ti);
-  change.columns(x, c);  // X_old,C <- X_old,C R
-  change.rows(w, c);     // W_old,C <- R^-1 W_old,C
+  for (int k = 0; k < older.count; ++k) {
+    change.columns(*older.x[k], c);  // X_old,C <- X_old,C R
+    change.rows(*older.w[k], c);     // W_old,C <- R^-1 W_old,C
+  }
 }
 
 // The common real cluster, two roots in columns c0 and c1, as align_clusters() does it, with
 // its 2 x 2 least-squares fit in closed form on the stack.
-void align_real_pair(MatrixXd& x, MatrixXd& w, const MatrixXd& last, Eigen::Index c0,
+void align_real_pair(const AlignTargets& older, const MatrixXd& last, Eigen::Index c0,
                      Eigen::Index c1) {
+  const MatrixXd& x = *older.x[0];
   const Eigen::Index rows = x.rows();
   const double *o0 = x.col(c0).data(), *o1 = x.col(c1).data();
   const double *l0 = last.col(c0).data(), *l1 = last.col(c1).data();
@@ -806,14 +832,17 @@ void align_real_pair(MatrixXd& x, MatrixXd& w, const MatrixXd& last, Eigen::Inde
   Eigen::Matrix2d ri;
   ri << r(1, 1) / rd, -r(0, 1) / rd, -r(1, 0) / rd, r(0, 0) / rd;
   if (!r.allFinite() || !ri.allFinite()) return;
-  transform_two_columns(x.col(c0).data(), x.col(c1).data(), rows, r(0, 0), r(0, 1), r(1, 0),
-                        r(1, 1));
-  transform_two_rows(w, c0, c1, ri);
+  for (int k = 0; k < older.count; ++k) {
+    transform_two_columns(older.x[k]->col(c0).data(), older.x[k]->col(c1).data(), rows, r(0, 0),
+                          r(0, 1), r(1, 0), r(1, 1));
+    transform_two_rows(*older.w[k], c0, c1, ri);
+  }
 }
 
 }  // namespace
 
-void PencilContinuation::align_clusters(MatrixXd& x, MatrixXd& w) {
+void PencilContinuation::align_clusters(const AlignTargets& older) {
+  const MatrixXd& x = *older.x[0];
   const Eigen::Index rows = x.rows(), n = x.cols();
   std::vector<Eigen::Index>& cols = scratch_cols_;
   for (const auto& members : clusters_) {
@@ -826,11 +855,11 @@ void PencilContinuation::align_clusters(MatrixXd& x, MatrixXd& w) {
     const auto k = static_cast<Eigen::Index>(cols.size());
     if (k == 4 && member_[static_cast<std::size_t>(cols[0])] != 0) {
       const Eigen::Index c[4] = {cols[0], cols[1], cols[2], cols[3]};
-      align_pair_of_pairs(x, w, x_, c);
+      align_pair_of_pairs(older, x_, c);
       continue;
     }
     if (k == 2 && member_[static_cast<std::size_t>(cols[0])] == 0) {
-      align_real_pair(x, w, x_, cols[0], cols[1]);
+      align_real_pair(older, x_, cols[0], cols[1]);
       continue;
     }
     const int ki = static_cast<int>(k), ri_rows = static_cast<int>(rows);
@@ -878,18 +907,26 @@ void PencilContinuation::align_clusters(MatrixXd& x, MatrixXd& w) {
       ri = Eigen::PartialPivLU<MatrixXd>(r).inverse();
       if (!r.allFinite() || !ri.allFinite()) continue;
     }
-    // X_old,C <- X_old,C R from the gathered copy; W_old,C <- R^-1 W_old,C through a copy of
-    // its rows.
-    small_dgemm('N', 'N', ri_rows, ki, ki, 1.0, gather_.data(), ri_rows, r.data(), ki, 0.0,
-                gather_.col(k).data(), ri_rows);
-    for (Eigen::Index l = 0; l < k; ++l)
-      x.col(cols[static_cast<std::size_t>(l)]) = gather_.col(k + l);
-    gram_.resize(k, n);
-    for (Eigen::Index l = 0; l < k; ++l) gram_.row(l) = w.row(cols[static_cast<std::size_t>(l)]);
-    gather_.resize(k, n);
-    small_dgemm('N', 'N', ki, static_cast<int>(n), ki, 1.0, ri.data(), ki, gram_.data(), ki, 0.0,
-                gather_.data(), ki);
-    for (Eigen::Index l = 0; l < k; ++l) w.row(cols[static_cast<std::size_t>(l)]) = gather_.row(l);
+    // X_old,C <- X_old,C R from a gathered copy of its columns; W_old,C <- R^-1 W_old,C
+    // through a copy of its rows.
+    for (int t = 0; t < older.count; ++t) {
+      MatrixXd& xt = *older.x[t];
+      MatrixXd& wt = *older.w[t];
+      gather_.resize(rows, 2 * k);
+      for (Eigen::Index l = 0; l < k; ++l)
+        gather_.col(l) = xt.col(cols[static_cast<std::size_t>(l)]);
+      small_dgemm('N', 'N', ri_rows, ki, ki, 1.0, gather_.data(), ri_rows, r.data(), ki, 0.0,
+                  gather_.col(k).data(), ri_rows);
+      for (Eigen::Index l = 0; l < k; ++l)
+        xt.col(cols[static_cast<std::size_t>(l)]) = gather_.col(k + l);
+      gram_.resize(k, n);
+      for (Eigen::Index l = 0; l < k; ++l) gram_.row(l) = wt.row(cols[static_cast<std::size_t>(l)]);
+      gather_.resize(k, n);
+      small_dgemm('N', 'N', ki, static_cast<int>(n), ki, 1.0, ri.data(), ki, gram_.data(), ki, 0.0,
+                  gather_.data(), ki);
+      for (Eigen::Index l = 0; l < k; ++l)
+        wt.row(cols[static_cast<std::size_t>(l)]) = gather_.row(l);
+    }
   }
 }
 
@@ -1054,7 +1091,8 @@ ContinuationStatus PencilContinuation::compute(const MatrixXd& a, const MatrixXd
     structure_changed_ = false;
   };
   structure_changed_ = false;
-  if (resumed && extrapolate != 0.0 && have_previous_) {
+  const bool aligned = resumed && extrapolate != 0.0 && have_previous_;
+  if (aligned) {
     align_previous_clusters();
     predict(extrapolate, earlier_step);
     ok = newton(a, b);
@@ -1082,6 +1120,7 @@ ContinuationStatus PencilContinuation::compute(const MatrixXd& a, const MatrixXd
     x_earlier_.swap(x_previous_);
     w_earlier_.swap(w_previous_);
   }
+  earlier_in_previous_basis_ = have_earlier_ && aligned;
   x_previous_.swap(x_last_);  // x_last_ is written afresh by the next compute()
   w_previous_.swap(w_last_);
   have_previous_ = keep_history;

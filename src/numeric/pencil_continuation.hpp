@@ -38,6 +38,19 @@ enum class ContinuationStatus {
 
 const char* to_string(ContinuationStatus s);
 
+// Older solutions that one cluster alignment moves alike: the first one's least-squares fit to
+// the last solution decides the change for all of them.
+struct AlignTargets {
+  MatrixXd* x[2] = {};
+  MatrixXd* w[2] = {};
+  int count = 0;
+  void add(MatrixXd& xi, MatrixXd& wi) {
+    x[count] = &xi;
+    w[count] = &wi;
+    ++count;
+  }
+};
+
 class PencilContinuation {
  public:
   // Seeds from a QZ solution of the pencil (a, b): `qz` solved solve_pencil(qz, a, b, true).
@@ -99,7 +112,7 @@ class PencilContinuation {
   bool merge_reals(Eigen::Index s);
   void find_clusters();
   void align_previous_clusters();
-  void align_clusters(MatrixXd& x, MatrixXd& w);
+  void align_clusters(const AlignTargets& older);
   void predict(double r, double q);
   bool diagonalise_clusters();
   bool diagonalise_pair_of_pairs(Eigen::Index s0, Eigen::Index s1, const Eigen::Matrix2cd& h);
@@ -128,6 +141,8 @@ class PencilContinuation {
   bool steps_small_ = false;        // the last Newton step was small: the blocks are the pencil's
   std::vector<int> cluster_;        // per column: the cluster of its pair, -1 if none
   std::vector<std::vector<Eigen::Index>> clusters_;
+  std::vector<std::vector<Eigen::Index>> aligned_clusters_;  // clusters_ at the last alignment
+  bool earlier_in_previous_basis_ = false;  // x_earlier_ aligned to x_previous_ (last compute)
   VectorXcd values_;
   int iterations_ = 0;
   int max_iterations_ = 8;
