@@ -85,6 +85,7 @@ struct ContinuedSolver::State {
   numeric::PencilContinuation truck, system;
   bool truck_started = false, system_started = false;
   VectorXd scale;             // the system pencil's equilibration at the last QZ start
+  VectorXd inverse_scale;     // 1 / scale over one instance's rows
   std::vector<MatrixXd> psi;  // each instance's real mode basis at the last speed
   MatrixXd truck_a, truck_b, sys_a, sys_b, v, upper, lower, scaled_carry;
   double last_speed = NAN, previous_speed = NAN, earlier_speed = NAN;
@@ -202,10 +203,14 @@ std::optional<std::vector<ModeSample>> ContinuedSolver::State::solve(double spee
         held = plan->component(k);
       }
       const Eigen::Index at = plan->eta_offset(k);
-      scaled_carry.resize(m, m);  // D^-1 carry D with D the pencil's scaling of these rows
+      // D^-1 carry D with D the pencil's scaling of these rows. Its entries are powers of two
+      // (numeric::equilibrate), so multiplying by their reciprocals is exact: the same bits as
+      // a division per entry, which was a few per cent of a continued speed.
+      scaled_carry.resize(m, m);
+      inverse_scale = scale.segment(at, m).cwiseInverse();
       for (Eigen::Index j = 0; j < m; ++j)
         for (Eigen::Index i = 0; i < m; ++i)
-          scaled_carry(i, j) = carry(i, j) * scale(at + j) / scale(at + i);
+          scaled_carry(i, j) = carry(i, j) * scale(at + j) * inverse_scale(i);
       system.change_coordinates(at, scaled_carry);
     }
     scale_pencil(scale);

@@ -39,12 +39,18 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) bool eliminate(doub
       for (Eigen::Index r = c + 1; r < n; ++r) col[r] -= l[r] * u;
     }
   }
-  for (Eigen::Index j = 0; j < k; ++j) {  // back substitution, U x = y
-    double* col = b + j * n;
-    for (Eigen::Index c = n - 1; c >= 0; --c) {
-      const double v = col[c] / at(a, c, c);
+  // Back substitution, U x = y, a row of U at a time for every right-hand side: each
+  // right-hand side sees the same operations in the same order as one solved after another
+  // (the same bits), but the k chains of dependent divisions and updates run side by side
+  // instead of one after the other (measured: the solve took a few per cent of a continued
+  // speed, most of it waiting on the divisions).
+  for (Eigen::Index c = n - 1; c >= 0; --c) {
+    const double d = at(a, c, c);
+    const double* u = a + c * n;
+    for (Eigen::Index j = 0; j < k; ++j) {
+      double* col = b + j * n;
+      const double v = col[c] / d;
       col[c] = v;
-      const double* u = a + c * n;
       for (Eigen::Index r = 0; r < c; ++r) col[r] -= u[r] * v;
     }
   }
