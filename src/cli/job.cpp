@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
@@ -22,6 +23,7 @@
 #include "json/results_json.hpp"
 #include "listing/blocks.hpp"
 #include "listing/printer.hpp"
+#include "numeric/gemm.hpp"
 #include "numeric/segments.hpp"
 #include "numeric/synthesis.hpp"
 #include "tape/tape.hpp"
@@ -342,6 +344,15 @@ void check_json_field_length(const deck::Run& run, diag::Sink& sink) {
 }  // namespace
 
 int run_job(const RunOptions& options, std::ostream& err) {
+  // One BLAS thread unless the user asked OpenBLAS for more (OPENBLAS_NUM_THREADS and the
+  // variables it also reads): on the trains a second thread gained no time (N = 20, 50 keep 6
+  // and 50 keep 12: the same wall time to the run-to-run spread) but cost its 1.2 MB work
+  // buffer at segment 3's peak, and near-double roots' eigenvectors (identical cars) came out
+  // in other digits on a machine with another number of cores (docs/performance.md, section 5).
+  if (std::getenv("OPENBLAS_NUM_THREADS") == nullptr &&
+      std::getenv("GOTO_NUM_THREADS") == nullptr && std::getenv("OMP_NUM_THREADS") == nullptr) {
+    numeric::use_single_threaded_blas();
+  }
   diag::Sink sink;
   int status = exit_ok;
   std::optional<LoadedJob> job;

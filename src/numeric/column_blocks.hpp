@@ -6,8 +6,11 @@
 // merged into the one before; below kReassembleFrom there is one block. Why so: BLAS switches
 // to other kernels for thin or oddly aligned products, whose summation order would change the
 // last bits of residuals and eigenvectors from those of the whole product (measured: with
-// these blocks OpenBLAS gives the whole product's bits single-threaded for every order, and
-// threaded for the train orders 560, 800 and 1400).
+// blocks of 128 OpenBLAS gave the whole product's bits single-threaded for every order, and
+// threaded for the train orders 560, 800 and 1400; blocks of 64 give the 20-car and the
+// 50-car keep-6 trains the very listings of blocks of 128, byte for byte, with one BLAS
+// thread and with two). 64 rather than 128: the residuals' two block products were 1 MB of
+// the keep-6 train's peak (docs/performance.md, section 5).
 #pragma once
 
 #include <Eigen/Core>
@@ -16,7 +19,7 @@
 
 namespace dynalist::numeric {
 
-inline constexpr Eigen::Index kBlock = 128;
+inline constexpr Eigen::Index kBlock = 64;  // columns per block
 // From this order on segment 3 hands the pencil to the solver without a copy and assembles it
 // again for the residuals; below it a copy is cheaper than a second assembly, and the
 // products are formed whole.

@@ -10,6 +10,10 @@
 #include <type_traits>
 #include <utility>
 
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
 #include "numeric/assembly.hpp"
 #include "numeric/column_blocks.hpp"
 #include "numeric/coupling.hpp"
@@ -106,6 +110,13 @@ void solve_and_fill(const Coupling& cp, Assembled<S>& sys, const SynthesisOption
   // (lambda A + B) w = 0 is LAPACK's B w = lambda (-A) w (state_form.hpp's solve_pencil).
   sys.a = -sys.a;
   Solver solver;
+#if defined(__GLIBC__)
+  // The reading, segments 1-2 and the assembly leave freed pages in the heap that glibc keeps;
+  // the solve is the job's peak, so they go back to the kernel first (measured: the 50-car
+  // keep-6 train's peak RSS 30.5 -> 28.7 MB, the 50-car one's 62.5 -> 61.3 MB; N = 20 the
+  // same to the run-to-run spread; the time it takes is within the spread too).
+  malloc_trim(0);
+#endif
   const EigenStatus st = solver.compute(std::move(sys.b), std::move(sys.a), true);
   sys.a = EigenMatrix<S>();
   sys.b = EigenMatrix<S>();
@@ -138,6 +149,9 @@ void solve_and_fill(const Coupling& cp, Assembled<S>& sys, const SynthesisOption
   // Residuals ||(lambda A_s + B_s) w|| / ((|lambda| ||A_s|| + ||B_s||) ||w||) per root.
   if (reassemble) assemble_again(cp, sys, a_s, b_s);  // the same bits as the first assembly
   std::vector<double> residual(finite.size(), 0.0);
+  // The block products live only for the residuals: held on through the rebuild below they
+  // were 2 x n x 128 numbers on top of its peak (heaptrack: 2.05 MB of the 50-car keep-6
+  // train's 20.4 MB heap peak there).
   EigenMatrix<S> aw, bw;
   for (const auto& [first, last] : blocks) {
     block_product(a_s, v, first, last, aw);
@@ -154,6 +168,8 @@ void solve_and_fill(const Coupling& cp, Assembled<S>& sys, const SynthesisOption
       residual[static_cast<std::size_t>(f)] = denom > 0.0 ? res / denom : res;
     }
   }
+  aw = EigenMatrix<S>();
+  bw = EigenMatrix<S>();
   if (options.keep_system_matrices) {
     store_pencil(result, a_s, b_s);
   } else {
@@ -237,8 +253,7 @@ SynthesisResult synthesize(Coupling cp, const deck::Origins& origins, diag::Sink
     psi = std::vector<MatrixXcd>();
     cp.elimination = MatrixXd();
     result.system_size = static_cast<int>(sys.a.rows());
-    solve_and_fill<cdouble, ComplexGeneralizedEigenSolver>(cp, sys, options, origins, sink,
-                                                           result);
+    solve_and_fill<cdouble, ComplexGeneralizedEigenSolver>(cp, sys, options, origins, sink, result);
   }
   return result;
 }

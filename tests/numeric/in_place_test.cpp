@@ -99,15 +99,24 @@ std::vector<std::pair<Eigen::Index, Eigen::Index>> expected(
 TEST(ColumnBlocks, WholeBelowTheThresholdEvenAboveWithPairsKeptTogether) {
   EXPECT_TRUE(column_blocks({}, 0).empty());
   EXPECT_EQ(column_blocks(std::vector<int>(255, 0), 255), expected({{0, 255}}));
-  // 304 real roots: 128, then the rest (176 < 192) in one.
-  EXPECT_EQ(column_blocks(std::vector<int>(304, 0), 304), expected({{0, 128}, {128, 304}}));
-  // 520: no block narrower than 64.
-  EXPECT_EQ(column_blocks(std::vector<int>(520, 0), 520),
-            expected({{0, 128}, {128, 256}, {256, 384}, {384, 520}}));
-  // A pair at columns 127, 128 stays in the first block.
+  static_assert(kBlock == 64, "the cases below are written for blocks of 64 columns");
+  // 304 real roots: 64 at a time until fewer than 96 are left (48), which go in one.
+  EXPECT_EQ(column_blocks(std::vector<int>(304, 0), 304),
+            expected({{0, 64}, {64, 128}, {128, 192}, {192, 256}, {256, 304}}));
+  // 520: no block narrower than 32 (the last 72 in one).
+  EXPECT_EQ(column_blocks(std::vector<int>(520, 0), 520), expected({{0, 64},
+                                                                    {64, 128},
+                                                                    {128, 192},
+                                                                    {192, 256},
+                                                                    {256, 320},
+                                                                    {320, 384},
+                                                                    {384, 448},
+                                                                    {448, 520}}));
+  // A pair at columns 63, 64 stays in the first block.
   std::vector<int> member(400, 0);
-  member[127] = 1, member[128] = -1;
-  EXPECT_EQ(column_blocks(member, 400), expected({{0, 129}, {129, 257}, {257, 400}}));
+  member[63] = 1, member[64] = -1;
+  EXPECT_EQ(column_blocks(member, 400),
+            expected({{0, 65}, {65, 129}, {129, 193}, {193, 257}, {257, 321}, {321, 400}}));
   // Every block of a pencil of pairs starts on a pair's first column.
   // One real root first and one last, pairs between: every pair starts at an odd column.
   std::vector<int> pairs(1400, 0);
@@ -283,8 +292,9 @@ TEST(LargeSynthesis, BasesFromTheirPartsGiveTheFirstAssemblyAndTheSpatialHalves)
     const MatrixXd phi = view(inst.data->phi);
     const MatrixXd want_up = phi * up, want_low = phi * low;
     const double scale = std::max(want_up.cwiseAbs().maxCoeff(), want_low.cwiseAbs().maxCoeff());
-    EXPECT_LT((upper.middleRows(inst.spatial_offset, inst.data->nj) - want_up).cwiseAbs().maxCoeff(),
-              1e-12 * scale)
+    EXPECT_LT(
+        (upper.middleRows(inst.spatial_offset, inst.data->nj) - want_up).cwiseAbs().maxCoeff(),
+        1e-12 * scale)
         << "instance " << k;
     EXPECT_LT(
         (lower.middleRows(inst.spatial_offset, inst.data->nj) - want_low).cwiseAbs().maxCoeff(),
