@@ -14,7 +14,10 @@
 //                              pencil, 2 n^2 * 8 (real form)
 //
 // Real (wall) time is the primary measure; CPU time is the whole process's (every OpenBLAS
-// thread), the better measure of work when other jobs load the 2 cores.
+// thread), the better measure of work when other jobs load the 2 cores. BM_TrainJob leaves
+// OpenBLAS at one thread for the rest of the process (run_job asks for one, as `dynalist run`
+// does, unless OPENBLAS_NUM_THREADS is set): the Synthesis/BareGgev comparisons of
+// docs/performance.md section 3 are run on their own, by the filters given there.
 // tools/bench fits the exponent of the job time against N from the JSON output.
 #include <benchmark/benchmark.h>
 #include <fcntl.h>
