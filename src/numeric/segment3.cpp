@@ -112,10 +112,12 @@ void solve_and_fill(const Coupling& cp, Assembled<S>& sys, const SynthesisOption
   Solver solver;
 #if defined(__GLIBC__)
   // The reading, segments 1-2 and the assembly leave freed pages in the heap that glibc keeps;
-  // the solve is the job's peak, so they go back to the kernel first (measured: the 50-car
+  // a large solve is the job's peak, so they go back to the kernel first (measured: the 50-car
   // keep-6 train's peak RSS 30.5 -> 28.7 MB, the 50-car one's 62.5 -> 61.3 MB; N = 20 the
-  // same to the run-to-run spread; the time it takes is within the spread too).
-  malloc_trim(0);
+  // same to the run-to-run spread; the time it takes is within the spread too). Only for the
+  // large pencils: a sweep solves small ones by the thousand and keeps its freed memory on
+  // purpose (hunt/sweep.cpp).
+  if (reassemble) malloc_trim(0);
 #endif
   const EigenStatus st = solver.compute(std::move(sys.b), std::move(sys.a), true);
   sys.a = EigenMatrix<S>();
