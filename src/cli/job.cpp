@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <cstdlib>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
@@ -344,15 +343,12 @@ void check_json_field_length(const deck::Run& run, diag::Sink& sink) {
 }  // namespace
 
 int run_job(const RunOptions& options, std::ostream& err) {
-  // One BLAS thread unless the user asked OpenBLAS for more (OPENBLAS_NUM_THREADS and the
-  // variables it also reads): on the trains a second thread gained no time (N = 20, 50 keep 6
-  // and 50 keep 12: the same wall time to the run-to-run spread) but cost its 1.2 MB work
-  // buffer at segment 3's peak, and near-double roots' eigenvectors (identical cars) came out
-  // in other digits on a machine with another number of cores (docs/performance.md, section 5).
-  if (std::getenv("OPENBLAS_NUM_THREADS") == nullptr &&
-      std::getenv("GOTO_NUM_THREADS") == nullptr && std::getenv("OMP_NUM_THREADS") == nullptr) {
-    numeric::use_single_threaded_blas();
-  }
+  // One BLAS thread unless the user asked OpenBLAS for more: on the trains a second thread
+  // gained no time (N = 20, 50 keep 6 and 50 keep 12: the same wall time to the run-to-run
+  // spread) but cost its 1.2 MB work buffer at segment 3's peak, and near-double roots'
+  // eigenvectors (identical cars) came out in other digits on a machine with another number of
+  // cores (docs/performance.md, section 5).
+  numeric::use_single_threaded_blas_unless_chosen();
   diag::Sink sink;
   int status = exit_ok;
   std::optional<LoadedJob> job;

@@ -2,6 +2,7 @@
 
 #include <complex>
 #include <cstddef>
+#include <cstdlib>
 #include <stdexcept>
 #include <vector>
 
@@ -312,6 +313,12 @@ MatrixXd product(const MatrixXd& a, const MatrixXd& b) {
 
 void use_single_threaded_blas() {
   if (openblas_set_num_threads != nullptr) openblas_set_num_threads(1);
+}
+
+void use_single_threaded_blas_unless_chosen() {
+  for (const char* chosen : {"OPENBLAS_NUM_THREADS", "GOTO_NUM_THREADS", "OMP_NUM_THREADS"})
+    if (std::getenv(chosen) != nullptr) return;
+  use_single_threaded_blas();
 }
 
 namespace {

@@ -13,6 +13,9 @@ MatrixXcd product(const MatrixXcd& a, const MatrixXcd& b);
 // Asks the BLAS (OpenBLAS, when it is the one linked) for one thread per caller: many small
 // products from several threads of our own (the sweep) only lose time to its thread pool.
 void use_single_threaded_blas();
+// The same unless the user chose OpenBLAS's threads (OPENBLAS_NUM_THREADS, or the
+// GOTO_NUM_THREADS / OMP_NUM_THREADS it also reads): `dynalist run`'s default.
+void use_single_threaded_blas_unless_chosen();
 
 // c = alpha * a * b + beta * c into c's own storage (c resized only when its shape differs):
 // for loops that multiply matrices of one size many times (the sweep's continuation).
