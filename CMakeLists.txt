@@ -14,6 +14,17 @@ option(DYNALIST_SANITIZE "Build with ASan + UBSan" OFF)
 option(DYNALIST_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 option(DYNALIST_BENCHMARKS "Build Google Benchmark targets" ON)
 option(DYNALIST_TESTS "Build the test suite" ON)
+# The sanitizers' runtimes cannot be linked into a static executable.
+if(DYNALIST_SANITIZE OR DYNALIST_FUZZ)
+  set(_static_default OFF)
+else()
+  set(_static_default ON)
+endif()
+option(DYNALIST_STATIC_EXE "Link the dynalist executable statically (libc, libstdc++, OpenBLAS)"
+       ${_static_default})
+if(DYNALIST_STATIC_EXE AND (DYNALIST_SANITIZE OR DYNALIST_FUZZ))
+  message(FATAL_ERROR "DYNALIST_STATIC_EXE cannot be combined with the sanitizer builds")
+endif()
 
 include(cmake/Warnings.cmake)
 include(cmake/Dependencies.cmake)

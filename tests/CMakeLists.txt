@@ -11,7 +11,8 @@ function(dynalist_test_dir dir)
   target_link_libraries(test_${dir} PRIVATE ${ARGN} GTest::gtest_main dynalist_warnings)
   target_compile_definitions(test_${dir} PRIVATE
     DYNALIST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    DYNALIST_BINARY="$<TARGET_FILE:dynalist>")
+    DYNALIST_BINARY="$<TARGET_FILE:dynalist>"
+    DYNALIST_STATIC_EXE=$<BOOL:${DYNALIST_STATIC_EXE}>)
   gtest_discover_tests(test_${dir} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 endfunction()
 
