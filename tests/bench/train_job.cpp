@@ -10,8 +10,8 @@
 //   BM_TrainBareGgev/N         the bare LAPACK call (dggev, right vectors) on the very final
 //                              matrices segment 3 assembled: the floor segment 3 is held to
 //   BM_TrainPeakMemory/N       the built `dynalist run` as a child process: its peak RSS
-//                              (wait4's ru_maxrss) against the bytes of the dense synthesized
-//                              pencil, 2 n^2 * 8 (real form)
+//                              (VmHWM at its exit stop, see run_traced) against the bytes of
+//                              the dense synthesized pencil, 2 n^2 * 8 (real form)
 //
 // Real (wall) time is the primary measure; CPU time is the whole process's (every OpenBLAS
 // thread), the better measure of work when other jobs load the 2 cores. BM_TrainJob leaves
@@ -21,13 +21,15 @@
 // tools/bench fits the exponent of the job time against N from the JSON output.
 #include <benchmark/benchmark.h>
 #include <fcntl.h>
-#include <spawn.h>
+#include <sys/ptrace.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <sstream>
 #include <string>
@@ -126,9 +128,66 @@ fs::path dynalist_binary() {
   return fs::read_symlink("/proc/self/exe", ec).parent_path().parent_path() / "dynalist";
 }
 
-// Registered first so that it runs first, while this process is still small: Linux starts a
-// spawned child's ru_maxrss at the spawning process's own peak (the address space it execs
-// from), so the child's peak cannot read below ours. spawner_rss_MB records that floor.
+// The child's own peak resident set, in KiB: VmHWM of its address space, read from
+// /proc/PID/status at its exit stop (PTRACE_O_TRACEEXIT: the stop comes before the kernel
+// releases the address space). wait4's ru_maxrss cannot be used alone: Linux starts an exec'd
+// child's maxrss at the peak of the address space it execs from, and that is this benchmark
+// process's (a forked copy, or the very space posix_spawn's vfork shares), 7 MB here, above
+// the 4.6 MB a small job of the static dynalist needs. Returns -1 when the child could not be
+// traced (a kernel that forbids ptrace); `maxrss_kb` then holds wait4's figure.
+struct ChildRun {
+  long hwm_kb = -1;
+  long maxrss_kb = 0;
+  double cpu_s = 0;
+  bool ok = false;
+};
+
+long vm_hwm_kb(pid_t pid) {
+  std::ifstream status("/proc/" + std::to_string(pid) + "/status");
+  std::string line;
+  while (std::getline(status, line)) {
+    if (line.rfind("VmHWM:", 0) == 0) return std::stol(line.substr(6));
+  }
+  return -1;
+}
+
+ChildRun run_traced(std::vector<char*>& argv) {
+  ChildRun run;
+  const pid_t pid = ::fork();
+  if (pid < 0) return run;
+  if (pid == 0) {
+    const int quiet = ::open("/dev/null", O_WRONLY);  // the job's notes would garble the table
+    if (quiet >= 0) ::dup2(quiet, 2);
+    if (::ptrace(PTRACE_TRACEME, 0, nullptr, nullptr) == 0) ::raise(SIGSTOP);
+    ::execve(argv[0], argv.data(), environ);
+    ::_exit(127);
+  }
+  int status = 0;
+  rusage ru{};
+  bool traced = false;
+  for (;;) {
+    if (::wait4(pid, &status, 0, &ru) != pid) return run;
+    if (WIFEXITED(status) || WIFSIGNALED(status)) break;
+    int pass = 0;  // the signal handed on to the child
+    if (!traced && WSTOPSIG(status) == SIGSTOP) {
+      traced = ::ptrace(PTRACE_SETOPTIONS, pid, nullptr,
+                        PTRACE_O_TRACEEXIT | PTRACE_O_TRACEEXEC | PTRACE_O_EXITKILL) == 0;
+    } else if (status >> 8 == (SIGTRAP | (PTRACE_EVENT_EXIT << 8))) {
+      run.hwm_kb = vm_hwm_kb(pid);
+    } else if (status >> 8 != (SIGTRAP | (PTRACE_EVENT_EXEC << 8))) {
+      pass = WSTOPSIG(status);
+    }
+    ::ptrace(PTRACE_CONT, pid, nullptr, reinterpret_cast<void*>(static_cast<long>(pass)));
+  }
+  run.ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
+  run.maxrss_kb = ru.ru_maxrss;
+  run.cpu_s = static_cast<double>(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
+              static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec) * 1e-6;
+  return run;
+}
+
+// Registered first so that it runs first, while this process is still small (it bounds
+// wait4's figure from below; spawner_rss_MB records it).
 void BM_TrainPeakMemory(benchmark::State& state) {
   const int cars = static_cast<int>(state.range(0));
   const int keep = static_cast<int>(state.range(1));
@@ -145,31 +204,25 @@ void BM_TrainPeakMemory(benchmark::State& state) {
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
   long peak_kb = 0;
+  long maxrss_kb = 0;
+  bool traced = true;
   double child_cpu = 0;
   for (auto _ : state) {
-    pid_t pid = 0;
-    posix_spawn_file_actions_t quiet;  // the job's notes would garble the benchmark table
-    posix_spawn_file_actions_init(&quiet);
-    posix_spawn_file_actions_addopen(&quiet, 2, "/dev/null", O_WRONLY, 0);
-    const int spawned = posix_spawn(&pid, argv[0], &quiet, nullptr, argv.data(), environ);
-    posix_spawn_file_actions_destroy(&quiet);
-    if (spawned != 0) {
-      state.SkipWithError("posix_spawn failed");
-      return;
-    }
-    int status = 0;
-    rusage ru{};
-    if (wait4(pid, &status, 0, &ru) != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    const ChildRun run = run_traced(argv);
+    if (!run.ok) {
       state.SkipWithError("dynalist run failed");
       return;
     }
-    peak_kb = std::max(peak_kb, ru.ru_maxrss);
-    child_cpu = static_cast<double>(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
-                static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec) * 1e-6;
+    traced = traced && run.hwm_kb >= 0;
+    peak_kb = std::max(peak_kb, traced ? run.hwm_kb : run.maxrss_kb);
+    maxrss_kb = std::max(maxrss_kb, run.maxrss_kb);
+    child_cpu = run.cpu_s;
   }
   rusage self{};
   getrusage(RUSAGE_SELF, &self);
   state.counters["spawner_rss_MB"] = static_cast<double>(self.ru_maxrss) * 1024.0 / 1e6;
+  state.counters["maxrss_MB"] = static_cast<double>(maxrss_kb) * 1024.0 / 1e6;
+  state.counters["traced"] = traced ? 1 : 0;
   const double n = system_size(cars, keep);
   const double dense_bytes = 2.0 * n * n * 8.0;
   state.counters["peak_rss_MB"] = static_cast<double>(peak_kb) * 1024.0 / 1e6;
