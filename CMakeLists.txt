@@ -23,7 +23,7 @@ endif()
 option(DYNALIST_STATIC_EXE "Link the dynalist executable statically (libc, libstdc++, OpenBLAS)"
        ${_static_default})
 if(DYNALIST_STATIC_EXE AND (DYNALIST_SANITIZE OR DYNALIST_FUZZ))
-  message(FATAL_ERROR "DYNALIST_STATIC_EXE cannot be combined with the sanitizer builds")
+  message(FATAL_ERROR "DYNALIST_STATIC_EXE cannot be combined with the sanitizer or fuzzing builds")
 endif()
 
 include(cmake/Warnings.cmake)

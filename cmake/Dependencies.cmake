@@ -14,7 +14,7 @@ endif()
 # linked `dynalist` keeps about 5 MB more resident than a static one (the shared libraries'
 # symbol tables and relocated data, the loader, whole blocks of library text around what it
 # calls), half of a 20-car train's peak (docs/performance.md section 5). The 1-car train peaks
-# at 4.8 MB statically linked and at 10.1 MB dynamically, with the same listing.
+# at 4.8 MB statically linked and at 10.0 MB dynamically, with the same listing.
 add_library(dynalist_lapack INTERFACE)
 if(DYNALIST_STATIC_EXE)
   list(GET LAPACK_LIBRARIES 0 _lapack_first)
@@ -25,9 +25,12 @@ if(DYNALIST_STATIC_EXE)
   find_library(DYNALIST_OPENBLAS_ARCHIVE NAMES libopenblas.a PATH_SUFFIXES openblas-pthread)
   execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libgfortran.a
                   OUTPUT_VARIABLE _gfortran_archive OUTPUT_STRIP_TRAILING_WHITESPACE)
-  if(NOT DYNALIST_OPENBLAS_ARCHIVE OR NOT IS_ABSOLUTE "${_gfortran_archive}")
+  # Only the archive of the very OpenBLAS the tests link: another LAPACK found above would
+  # give the executable other digits than the suite checks.
+  if(NOT BLA_VENDOR STREQUAL "OpenBLAS" OR NOT DYNALIST_OPENBLAS_ARCHIVE
+     OR NOT IS_ABSOLUTE "${_gfortran_archive}")
     message(FATAL_ERROR
-      "DYNALIST_STATIC_EXE needs OpenBLAS's static archive (libopenblas.a, Debian package "
+      "DYNALIST_STATIC_EXE needs OpenBLAS as LAPACK and its static archive (libopenblas.a, Debian package "
       "libopenblas-pthread-dev) and libgfortran.a (libgfortran-12-dev); tools/setup installs "
       "both. Configure with -DDYNALIST_STATIC_EXE=OFF for a dynamically linked dynalist.")
   endif()
