@@ -2,7 +2,7 @@
 // spatial halves), so that no n x n product of a large synthesis is held at once.
 //
 // Blocks are kBlock columns wide from column 0; a real solver's pair (Re, Im columns j, j+1)
-// is never split (the block is one column longer); a last block narrower than kBlock / 2 is
+// is never split (the block is one column longer); a last block narrower than half a block is
 // merged into the one before; below kReassembleFrom there is one block. Why so: BLAS switches
 // to other kernels for thin or oddly aligned products, whose summation order would change the
 // last bits of residuals and eigenvectors from those of the whole product (measured: with
@@ -10,7 +10,11 @@
 // threaded for the train orders 560, 800 and 1400; blocks of 64 give the 20-car and the
 // 50-car keep-6 trains the very listings of blocks of 128, byte for byte, with one BLAS
 // thread and with two). 64 rather than 128: the residuals' two block products were 1 MB of
-// the keep-6 train's peak (docs/performance.md, section 5).
+// the keep-6 train's peak (docs/performance.md, section 5). The residuals take blocks of 32
+// (kResidualBlock): just after the solve, with the pencil assembled again and the vectors
+// held, their two products are the job's peak; blocks of 32 took 0.6 MB off the 20-car
+// train's and 1.0 MB off the 19-car train's, with the 17- to 50-car listings byte for byte
+// those of blocks of 64.
 #pragma once
 
 #include <Eigen/Core>
@@ -19,23 +23,24 @@
 
 namespace dynalist::numeric {
 
-inline constexpr Eigen::Index kBlock = 64;  // columns per block
+inline constexpr Eigen::Index kBlock = 64;          // columns per block
+inline constexpr Eigen::Index kResidualBlock = 32;  // columns per block of the residuals
 // From this order on segment 3 hands the pencil to the solver without a copy and assembles it
 // again for the residuals; below it a copy is cheaper than a second assembly, and the
 // products are formed whole.
 inline constexpr Eigen::Index kReassembleFrom = 256;
 
-// [first, last) blocks of n columns; member[j] is +1 for the first column of a pair (see
-// RealGeneralizedEigenSolver::pair_member), anything else otherwise.
+// [first, last) blocks of n columns, `width` wide; member[j] is +1 for the first column of a
+// pair (see RealGeneralizedEigenSolver::pair_member), anything else otherwise.
 inline std::vector<std::pair<Eigen::Index, Eigen::Index>> column_blocks(
-    const std::vector<int>& member, Eigen::Index n) {
+    const std::vector<int>& member, Eigen::Index n, Eigen::Index width = kBlock) {
   std::vector<std::pair<Eigen::Index, Eigen::Index>> blocks;
   if (n < kReassembleFrom) {
     if (n > 0) blocks.emplace_back(0, n);
     return blocks;
   }
   for (Eigen::Index first = 0; first < n;) {
-    Eigen::Index last = n - first < kBlock + kBlock / 2 ? n : first + kBlock;
+    Eigen::Index last = n - first < width + width / 2 ? n : first + width;
     if (last < n && member[static_cast<std::size_t>(last - 1)] == 1) ++last;
     blocks.emplace_back(first, last);
     first = last;

@@ -131,6 +131,25 @@ TEST(ColumnBlocks, WholeBelowTheThresholdEvenAboveWithPairsKeptTogether) {
   EXPECT_EQ(covered, 1400);
 }
 
+TEST(ColumnBlocks, TheResidualsTakeNarrowerBlocksByTheSameRules) {
+  static_assert(kResidualBlock == 32, "the cases below are written for blocks of 32 columns");
+  // 532 real roots (19 cars): 32 at a time; the last 20, at least half a block, on their own.
+  std::vector<std::pair<Eigen::Index, Eigen::Index>> nineteen;
+  for (Eigen::Index first = 0; first < 512; first += 32) nineteen.emplace_back(first, first + 32);
+  nineteen.emplace_back(512, 532);
+  EXPECT_EQ(column_blocks(std::vector<int>(532, 0), 532, kResidualBlock), nineteen);
+  // A pair at columns 31, 32 stays in the first block, and the blocks after it shift by one.
+  std::vector<int> member(300, 0);
+  member[31] = 1, member[32] = -1;
+  const auto blocks = column_blocks(member, 300, kResidualBlock);
+  ASSERT_GE(blocks.size(), 2u);
+  EXPECT_EQ(blocks[0], std::make_pair(Eigen::Index{0}, Eigen::Index{33}));
+  EXPECT_EQ(blocks[1], std::make_pair(Eigen::Index{33}, Eigen::Index{65}));
+  EXPECT_EQ(blocks.back().second, 300);
+  // Below the threshold the residuals too are one block.
+  EXPECT_EQ(column_blocks(std::vector<int>(255, 0), 255, kResidualBlock), expected({{0, 255}}));
+}
+
 // Body (4 rigid + 20 free) and two trucks (2 constraint + 64 free), every mode kept:
 // 2*4 + 40 + 2*128 = 304 states, above segment 3's threshold for the blocked paths.
 struct Large {
