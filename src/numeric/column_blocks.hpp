@@ -12,9 +12,9 @@
 // thread and with two). 64 rather than 128: the residuals' two block products were 1 MB of
 // the keep-6 train's peak (docs/performance.md, section 5). The residuals take blocks of 32
 // (kResidualBlock): just after the solve, with the pencil assembled again and the vectors
-// held, their two products are the job's peak; blocks of 32 took 0.6 MB off the 20-car
-// train's and 1.0 MB off the 19-car train's, with the 17- to 50-car listings byte for byte
-// those of blocks of 64.
+// held, their two products came on top of the job's peak; blocks of 32 took 0.7 MB off the
+// 19-car train's peak and 0.2-0.3 MB off the 20-car train's, with the 17- to 50-car listings
+// byte for byte those of blocks of 64.
 #pragma once
 
 #include <Eigen/Core>

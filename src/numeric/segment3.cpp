@@ -153,8 +153,8 @@ void solve_and_fill(const Coupling& cp, Assembled<S>& sys, const SynthesisOption
   std::vector<double> residual(finite.size(), 0.0);
   // The block products live only for the residuals: held on through the rebuild below they
   // were 2 x n x 128 numbers on top of its peak (heaptrack: 2.05 MB of the 50-car keep-6
-  // train's 20.4 MB heap peak there). Here, beside the pencil and the vectors, they are the
-  // job's peak, hence their narrower blocks (column_blocks.hpp).
+  // train's 20.4 MB heap peak there). Here, beside the pencil and the vectors, they came on
+  // top of the job's peak, hence their narrower blocks (column_blocks.hpp).
   EigenMatrix<S> aw, bw;
   for (const auto& [first, last] : column_blocks(packing.member, v.cols(), kResidualBlock)) {
     block_product(a_s, v, first, last, aw);
