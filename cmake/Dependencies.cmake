@@ -30,14 +30,15 @@ if(DYNALIST_STATIC_EXE)
   if(NOT BLA_VENDOR STREQUAL "OpenBLAS" OR NOT DYNALIST_OPENBLAS_ARCHIVE
      OR NOT IS_ABSOLUTE "${_gfortran_archive}")
     message(FATAL_ERROR
-      "DYNALIST_STATIC_EXE needs OpenBLAS as LAPACK and its static archive (libopenblas.a, Debian package "
-      "libopenblas-pthread-dev) and libgfortran.a (libgfortran-12-dev); tools/setup installs "
-      "both. Configure with -DDYNALIST_STATIC_EXE=OFF for a dynamically linked dynalist.")
+      "DYNALIST_STATIC_EXE needs OpenBLAS as LAPACK and its static archive (libopenblas.a, "
+      "Debian package libopenblas-pthread-dev) and libgfortran.a (libgfortran-12-dev); "
+      "tools/setup installs both. Configure with -DDYNALIST_STATIC_EXE=OFF for a dynamically "
+      "linked dynalist.")
   endif()
   set(_static "$<BOOL:$<TARGET_PROPERTY:DYNALIST_STATIC_LINK>>")
   target_link_libraries(dynalist_lapack INTERFACE
     "$<$<NOT:${_static}>:LAPACK::LAPACK>"
-    "$<${_static}:${DYNALIST_OPENBLAS_ARCHIVE};gfortran;quadmath;m>")
+    "$<${_static}:${DYNALIST_OPENBLAS_ARCHIVE};${_gfortran_archive};quadmath;m>")
 else()
   target_link_libraries(dynalist_lapack INTERFACE LAPACK::LAPACK)
 endif()

@@ -146,7 +146,6 @@ void solve_and_fill(const Coupling& cp, Assembled<S>& sys, const SynthesisOption
   EigenMatrix<S> v = take_vectors(solver);
   for (Eigen::Index j = 0; j < v.cols(); ++j)
     for (Eigen::Index i = 0; i < n; ++i) v(i, j) *= scale(i);
-  const auto blocks = column_blocks(packing.member, v.cols());
 
   // Residuals ||(lambda A_s + B_s) w|| / ((|lambda| ||A_s|| + ||B_s||) ||w||) per root.
   if (reassemble) assemble_again(cp, sys, a_s, b_s);  // the same bits as the first assembly
@@ -189,6 +188,7 @@ void solve_and_fill(const Coupling& cp, Assembled<S>& sys, const SynthesisOption
   for (std::size_t k = 0; k < order.size(); ++k) position[static_cast<std::size_t>(order[k])] = k;
   result.roots.resize(order.size());
   EigenMatrix<S> upper, lower;
+  const auto blocks = column_blocks(packing.member, v.cols());
   for (auto block = blocks.rbegin(); block != blocks.rend(); ++block) {
     const auto [first, last] = *block;
     spatial_halves(cp, sys, EigenMatrix<S>(v.middleCols(first, last - first)), upper, lower);
