@@ -1,5 +1,6 @@
 # Modules, dependencies one way:
-# diag -> card -> namelist -> deck -> numeric -> {tape, listing, json} -> hunt -> cli
+# io (files), diag -> card -> namelist -> deck -> numeric -> {tape, listing, json} -> hunt -> cli
+add_subdirectory(io)
 add_subdirectory(diag)
 add_subdirectory(card)
 add_subdirectory(namelist)

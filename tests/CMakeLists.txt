@@ -16,6 +16,7 @@ function(dynalist_test_dir dir)
   gtest_discover_tests(test_${dir} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 endfunction()
 
+dynalist_test_dir(io dynalist_io)
 dynalist_test_dir(card dynalist_card)
 dynalist_test_dir(namelist dynalist_namelist)
 dynalist_test_dir(deck dynalist_deck)

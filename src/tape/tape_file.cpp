@@ -3,15 +3,13 @@
 // must stop the job with a message instead of leaving a short tape behind.
 #include "tape/tape_file.hpp"
 
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
 
+#include "io/checked_file.hpp"
 #include "tape/crc32.hpp"
 #include "tape/little_endian.hpp"
 #include "tape/record_codec.hpp"
@@ -115,56 +113,6 @@ class FrameReader {
   std::uint64_t offset_ = 0;
 };
 
-// A file opened for writing with POSIX calls, so that every failure has an errno.
-class CheckedFile {
- public:
-  CheckedFile(const std::filesystem::path& path) : path_(path) {
-    fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-    if (fd_ < 0) throw TapeError(path, 0, std::string("cannot create: ") + std::strerror(errno));
-  }
-  CheckedFile(const CheckedFile&) = delete;
-  CheckedFile& operator=(const CheckedFile&) = delete;
-  ~CheckedFile() {
-    if (fd_ >= 0) {
-      ::close(fd_);
-      std::error_code ec;
-      std::filesystem::remove(path_, ec);  // a failed write leaves no short tape behind
-    }
-  }
-
-  void write(std::string_view bytes, int record) {
-    while (!bytes.empty()) {
-      const ssize_t n = ::write(fd_, bytes.data(), bytes.size());
-      if (n < 0) {
-        if (errno == EINTR) continue;
-        fail(record, "write failed");
-      }
-      if (n == 0) fail(record, "write wrote nothing");
-      bytes.remove_prefix(static_cast<std::size_t>(n));
-    }
-  }
-
-  // fsync then close: a delayed-allocation file system may report ENOSPC only here.
-  void finish(int record) {
-    if (::fsync(fd_) != 0) fail(record, "fsync failed");
-    const int fd = fd_;
-    fd_ = -1;
-    if (::close(fd) != 0) {
-      const int err = errno;
-      std::error_code ec;
-      std::filesystem::remove(path_, ec);
-      throw TapeError(path_, record, std::string("close failed: ") + std::strerror(err));
-    }
-  }
-
- private:
-  [[noreturn]] void fail(int record, const char* what) {
-    throw TapeError(path_, record, std::string(what) + ": " + std::strerror(errno));
-  }
-  std::filesystem::path path_;
-  int fd_ = -1;
-};
-
 }  // namespace
 
 TapeError::TapeError(std::filesystem::path path, int record, std::string message)
@@ -235,14 +183,20 @@ void write_tape_file(const std::filesystem::path& path, const Tape& tape) {
       throw TapeError(path, static_cast<int>(i + 1), "refusing to write: " + *why);
     }
   }
-  CheckedFile out(path);
-  out.write(detail::frame(detail::encode_header(
-                {kFormatVersion, tape.kind, static_cast<std::uint64_t>(tape.components.size())})),
-            0);
-  for (std::size_t i = 0; i < tape.components.size(); ++i) {
-    out.write(detail::frame(detail::encode_component(tape.components[i])), static_cast<int>(i + 1));
+  // Every write through io::CheckedFile; its errors name the record being written.
+  int record = 0;
+  try {
+    io::CheckedFile out(path);
+    out.write(detail::frame(detail::encode_header(
+        {kFormatVersion, tape.kind, static_cast<std::uint64_t>(tape.components.size())})));
+    for (std::size_t i = 0; i < tape.components.size(); ++i) {
+      record = static_cast<int>(i + 1);
+      out.write(detail::frame(detail::encode_component(tape.components[i])));
+    }
+    out.finish();
+  } catch (const io::FileError& e) {
+    throw TapeError(path, record, e.message());
   }
-  out.finish(static_cast<int>(tape.components.size()));
 }
 
 }  // namespace dynalist::tape
