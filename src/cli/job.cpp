@@ -178,22 +178,24 @@ class JobRunner {
     listing::print_segment1_summary(p_, data, new_file);
   }
 
-  // A singular free mass matrix gives infinite roots: segment 1 drops them (the listing
-  // counts them) and the job goes on; the user hears of it here too, and louder when no
-  // finite mode is left.
+  // A singular free mass: segment 1 solves without the massless velocities (METHOD.md,
+  // "Singular mass") and the listing says which directions are massless; the user hears of it
+  // here too, and louder when no finite mode is left.
   void note_infinite_roots(const deck::Step& step, const deck::Segment1& s,
                            const numeric::ComponentData& data) {
-    if (data.dropped_infinite == 0) return;
+    if (!data.massless.singular()) return;
     const diag::SourceRef at = step.origins.has("AMASS") ? step.origins.of("AMASS") : step.where;
-    const std::string what =
-        std::to_string(data.dropped_infinite) +
-        " infinite root(s) of component COMNAM=" + listing_name(s.component.comnam) +
-        " dropped: its free mass matrix PHI_f'*AMASS*PHI_f is singular";
+    const std::string what = "component COMNAM=" + listing_name(s.component.comnam) + " has " +
+                             std::to_string(data.massless.directions.cols) +
+                             " massless direction(s): its free mass PHI_f'*AMASS*PHI_f has rank " +
+                             std::to_string(data.massless.rank) + " of " +
+                             std::to_string(data.massless.order) +
+                             "; solved without their velocities, " +
+                             std::to_string(data.dropped_infinite) + " root(s) at infinity";
     if (data.eigenvalues.empty())
       sink_.warning(at, what + "; no finite mode is left (is AMASS given?)");
     else
-      sink_.note(at, what + "; the job goes on with the " +
-                         std::to_string(data.eigenvalues.size()) + " finite root(s)");
+      sink_.note(at, what + ", " + std::to_string(data.eigenvalues.size()) + " finite mode(s)");
   }
 
   static std::string listing_name(double name) {
@@ -231,6 +233,13 @@ class JobRunner {
     s.g = deck::Matrix();
     auto result = numeric::synthesize(std::move(coupling), step.origins, sink_, options);
     listing::print_segment3_summary(p_, result);
+    if (result.massless.singular()) {
+      sink_.note(step.where, "the synthesized system has " +
+                                 std::to_string(result.massless.directions.cols) +
+                                 " massless direction(s) (see the listing): solved without their "
+                                 "velocities, " +
+                                 std::to_string(result.dropped_infinite) + " root(s) at infinity");
+    }
     if (s.ifout != 0) listing::print_synthesis_intermediate(p_, result);
     listing::print_results(p_, result);
     if (!options_.results_json.empty()) results_.push_back(std::move(result));

@@ -22,8 +22,8 @@ namespace dynalist::hunt {
 
 VehicleModel::VehicleModel(Vehicle vehicle, int keep)
     : vehicle_(std::move(vehicle)),
-      keep_(keep < 0 ? truck_free_modes : keep),
-      edit_(build_edit(keep)),
+      keep_(keep < 0 ? truck_modes(vehicle_) : keep),
+      edit_(build_edit(keep, truck_modes(vehicle_))),
       synthesis_(build_synthesis(vehicle_)) {
   diag::Sink sink;
   body_ = numeric::compute_component_modes(build_body(vehicle_), deck::Origins{}, sink);
@@ -84,6 +84,9 @@ void keep_freed_memory() {
 std::vector<SpeedModes> run_sweep(const VehicleModel& model, const std::vector<double>& speeds,
                                   int threads, const SweepProgress& progress, SweepSolver solver,
                                   SweepStats* stats) {
+  // The continuation needs the truck's 1974 pencil to be regular: with damper nodes (massless,
+  // vehicle.hpp) every speed is solved by the segments themselves.
+  if (!truck_node_names(model.vehicle()).empty()) solver = SweepSolver::qz;
   numeric::use_single_threaded_blas();  // small products from our own threads
   keep_freed_memory();
   const std::size_t n = speeds.size();

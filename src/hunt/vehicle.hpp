@@ -10,6 +10,7 @@
 #include <array>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "deck/model.hpp"
 
@@ -38,6 +39,14 @@ struct Vehicle {
   double cone_angle = 0;                   // lambda, rad
   double wheel_radius = 0;                 // r0, ft
   double creep_coefficient = 0;            // f, lb
+  // Optional (beyond Table 1): the stiffness in series with each kind of damper, its bushing.
+  // 0 (the default) is the 1974 model, a rigid connection. A positive one with a damper makes
+  // that damper a Maxwell element: the damper and the spring meet at a massless node, one
+  // more (free) coordinate of the truck per damper.
+  double primary_lateral_series_stiffness = 0;    // lb/ft, with C1
+  double primary_yaw_series_stiffness = 0;        // ft lb/rad, with C2
+  double secondary_lateral_series_stiffness = 0;  // lb/ft, with C3
+  double secondary_yaw_series_stiffness = 0;      // ft lb/rad, with C4
 };
 
 // Table 1 exactly as printed (the 450 ft/s of its last line is a speed, not a vehicle
@@ -58,15 +67,26 @@ inline constexpr std::array<std::string_view, 2> body_coordinate_names = {"body 
                                                                           "body yaw"};
 inline constexpr double truck_name = 1.0;    // COMNAM of the truck
 inline constexpr double body_name = 2.0;     // COMNAM of the body
-inline constexpr int truck_free_modes = 12;  // 2 * NFREE: every mode segment 1 finds for a truck
+inline constexpr int truck_free_modes = 12;  // every mode segment 1 finds for a 1974 truck
+
+// The massless damper nodes of the truck's Maxwell elements, coordinates 9, 10, ... in the
+// order front wheelset, rear wheelset (primary lateral, then primary yaw), secondary lateral,
+// secondary yaw; their names for labels and listings.
+std::vector<std::string> truck_node_names(const Vehicle& v);
+// The modes segment 1 finds for the truck: 12, plus one per damper node (its velocity is not
+// a state, its first-order equation gives one root).
+int truck_modes(const Vehicle& v);
 
 // Tables 2-5: the truck at speed V (ft/s, > 0). Speed enters only through the creep damping.
+// With series stiffnesses the truck has a massless node per Maxwell damper (coordinates 9..).
 deck::Component build_truck(const Vehicle& v, double speed);
 // Table 6: the body, two rigid-body coordinates.
 deck::Component build_body(const Vehicle& v);
-// Segment 2: keep the `keep` lowest-modulus truck modes (keep < 0: all 12); the body has none.
-deck::Segment2 build_edit(int keep);
-// Table 7: front truck, body, rear truck coupled through G (4 x 18) with IARANG.
+// Segment 2: keep the `keep` lowest-modulus truck modes (keep < 0: all of the truck's
+// truck_mode_count modes); the body has none.
+deck::Segment2 build_edit(int keep, int truck_mode_count = truck_free_modes);
+// Table 7: front truck, body, rear truck coupled through G (4 x 18, wider with damper nodes)
+// with IARANG.
 deck::Segment3 build_synthesis(const Vehicle& v);
 
 // The whole job as a 1974 engineer would have punched it for one speed: segment 1 for the

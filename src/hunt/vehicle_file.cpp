@@ -19,9 +19,11 @@ struct ParameterSpec {
   const char* unit;
   double Vehicle::*field;
   Sign sign;
+  bool optional = false;  // beyond Table 1: absent means the 1974 model
 };
 
-// Every parameter is required: a forgotten one would silently be zero otherwise.
+// Table 1's parameters are required: a forgotten one would silently be zero otherwise. The
+// dampers' series stiffnesses (Maxwell elements, vehicle.hpp) are optional, 0 when absent.
 constexpr ParameterSpec specs[] = {
     {"wheelset_mass", "slug", &Vehicle::wheelset_mass, Sign::positive},
     {"wheelset_yaw_inertia", "slug*ft^2", &Vehicle::wheelset_yaw_inertia, Sign::positive},
@@ -45,6 +47,14 @@ constexpr ParameterSpec specs[] = {
     {"cone_angle", "rad", &Vehicle::cone_angle, Sign::non_negative},
     {"wheel_radius", "ft", &Vehicle::wheel_radius, Sign::positive},
     {"creep_coefficient", "lb", &Vehicle::creep_coefficient, Sign::positive},
+    {"primary_lateral_series_stiffness", "lb/ft", &Vehicle::primary_lateral_series_stiffness,
+     Sign::non_negative, true},
+    {"primary_yaw_series_stiffness", "ft*lb/rad", &Vehicle::primary_yaw_series_stiffness,
+     Sign::non_negative, true},
+    {"secondary_lateral_series_stiffness", "lb/ft", &Vehicle::secondary_lateral_series_stiffness,
+     Sign::non_negative, true},
+    {"secondary_yaw_series_stiffness", "ft*lb/rad", &Vehicle::secondary_yaw_series_stiffness,
+     Sign::non_negative, true},
 };
 
 class Reader {
@@ -102,6 +112,7 @@ class Reader {
   void read_parameter(const nlohmann::json& params, const ParameterSpec& s, Vehicle& v) {
     const std::string path = std::string("/parameters/") + s.name;
     auto it = params.find(s.name);
+    if (it == params.end() && s.optional) return;
     if (it == params.end()) {
       error(path, std::string("missing parameter \"") + s.name + "\" (unit " + s.unit + ")");
       return;

@@ -77,6 +77,31 @@ void print_modal_vectors(Printer& p, const numeric::ComponentData& d) {
   }
 }
 
+// One massless direction as its non-zero terms, "coefficient U(j)", wrapped to the print
+// line; `term` names coordinate i (0-based) of the stacked spatial coordinates.
+template <class Term>
+void print_direction(Printer& p, int number, const deck::Matrix& d, int j, Term term) {
+  std::string line = "DIRECTION" + format_i(number, 5) + ":";
+  const std::string indent(line.size(), ' ');
+  bool any = false;
+  for (int i = 0; i < d.rows; ++i) {
+    if (d(i, j) == 0.0) continue;
+    const std::string t = format_e(d(i, j), 13, 5) + " " + term(i);
+    if (any && line.size() + t.size() > 130) {
+      p.single(line);
+      line = indent;
+    }
+    line += t;
+    any = true;
+  }
+  p.single(line);
+}
+
+// The roots at infinity of a massless part: "n ROOT(S) AT INFINITY NOT SOLVED FOR."
+std::string infinite_roots_words(int n) {
+  return format_i(n, 5) + " ROOT(S) AT INFINITY (NOT SOLVED FOR).";
+}
+
 }  // namespace
 
 void print_segment1_summary(Printer& p, const numeric::ComponentData& data, bool new_file) {
@@ -86,6 +111,23 @@ void print_segment1_summary(Printer& p, const numeric::ComponentData& data, bool
          (new_file ? "A NEW COMPONENT DATA FILE." : "THE END OF THE COMPONENT DATA FILE."));
   // (1H ,25HINFINITE ROOTS DROPPED = ,I5)
   p.single("INFINITE ROOTS DROPPED (SINGULAR FREE MASS) =" + format_i(data.dropped_infinite, 5));
+  const numeric::MasslessReport& m = data.massless;
+  if (!m.singular()) return;
+  // (1H0,...,I5,...,I5,...,I5,...)  METHOD.md, "Singular mass (beyond 1974)"
+  p.skip("THE FREE MASS MATRIX IS SINGULAR: RANK" + format_i(m.rank, 5) + " OF" +
+         format_i(m.order, 5) + "." + format_i(m.directions.cols, 5) +
+         " MASSLESS DIRECTION(S) IN THE COMPONENT COORDINATES U:");
+  for (int j = 0; j < m.directions.cols; ++j) {
+    print_direction(p, j + 1, m.directions, j,
+                    [](int i) { return "U(" + std::to_string(i + 1) + ")"; });
+  }
+  p.single("THEIR VELOCITIES ARE NOT STATES:" + format_i(data.mode_count(), 5) + " FINITE MODES," +
+           infinite_roots_words(m.infinite_roots));
+  if (data.static_vectors.cols > 0) {
+    p.single(format_i(data.static_vectors.cols, 5) +
+             " STATIC VECTOR(S) OF THE MASSLESS, UNDAMPED COORDINATES GO WITH THE MODES TO "
+             "SEGMENT 3.");
+  }
 }
 
 void print_segment2_summary(Printer& p, const std::vector<numeric::ComponentData>& edited) {
@@ -105,6 +147,18 @@ void print_segment3_summary(Printer& p, const numeric::SynthesisResult& r) {
   p.single(std::string(r.real_form ? "REAL" : "COMPLEX") +
            " FORM SOLVED. ROOTS =" + format_i(static_cast<long long>(r.roots.size()), 5) +
            "   INFINITE ROOTS DROPPED =" + format_i(r.dropped_infinite, 5));
+  const numeric::MasslessReport& m = r.massless;
+  if (!m.singular()) return;
+  p.skip("THE SYSTEM MASS IS SINGULAR:" + format_i(m.directions.cols, 5) +
+         " MASSLESS DIRECTION(S) IN THE COORDINATES U OF THE INSTANCES (PRENAM ORDER):");
+  for (int j = 0; j < m.directions.cols; ++j) {
+    print_direction(p, j + 1, m.directions, j, [&r](int i) {
+      std::size_t k = 0;
+      while (k + 1 < r.instance_nj.size() && i >= r.instance_nj[k]) i -= r.instance_nj[k++];
+      return "U(" + std::to_string(i + 1) + ") OF INSTANCE " + std::to_string(k + 1);
+    });
+  }
+  p.single("THEIR VELOCITIES ARE NOT STATES:" + infinite_roots_words(m.infinite_roots));
 }
 
 void print_synthesis_header(Printer& p, const deck::Segment3& s) {

@@ -42,7 +42,19 @@ std::optional<MatrixXd> real_mode_basis(const ComponentData& c) {
     basis.col(partner) = psi.col(j).imag();
     done[static_cast<std::size_t>(j)] = done[static_cast<std::size_t>(partner)] = true;
   }
+  if (c.static_vectors.cols > 0) {
+    basis.conservativeResize(Eigen::NoChange, m + c.static_vectors.cols);
+    basis.rightCols(c.static_vectors.cols) = view(c.static_vectors);
+  }
   return basis;
+}
+
+MatrixXcd mode_columns(const ComponentData& c) {
+  MatrixXcd out(c.eigenvectors.rows, c.eigenvectors.cols + c.static_vectors.cols);
+  out.leftCols(c.eigenvectors.cols) = view(c.eigenvectors);
+  if (c.static_vectors.cols > 0)
+    out.rightCols(c.static_vectors.cols) = view(c.static_vectors).cast<cdouble>();
+  return out;
 }
 
 template <class S>

@@ -32,8 +32,11 @@
 namespace dynalist::numeric {
 
 // The kept modes as a real basis (Re psi, Im psi for each conjugate pair, in the columns of
-// the pair's two members), or nothing if some conjugate pair is not whole.
+// the pair's two members), then the component's static vectors (component_data.hpp), or
+// nothing if some conjugate pair is not whole.
 std::optional<MatrixXd> real_mode_basis(const ComponentData& c);
+// The kept modes and then the static vectors, complex: the columns Psi of the instance's basis.
+MatrixXcd mode_columns(const ComponentData& c);
 
 // The synthesized pencil (lambda A + B) w = 0 of METHOD.md and the parts of the bases Z_k
 // that built it.

@@ -1,9 +1,12 @@
 #include "numeric/coupling.hpp"
 
+#include <Eigen/SVD>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <string>
+
+#include "numeric/massless.hpp"
 
 namespace dynalist::numeric {
 
@@ -167,17 +170,31 @@ void eliminate(Coupling& cp, const MatrixXd& go, const deck::Origins& origins, d
   Eigen::FullPivLU<MatrixXd> lu(gd);
   const double rcond = lu.rcond();
   cp.g_dependent_condition = rcond > 0.0 ? 1.0 / rcond : std::numeric_limits<double>::infinity();
-  if (lu.rank() < nd || !(rcond > 1e-14)) {
+  // Judged by its singular values: an LU's condition estimate of a rank-deficient G_d means
+  // nothing (it read 8.000E+00 for one).
+  const VectorXd sigma = Eigen::JacobiSVD<MatrixXd>(gd).singularValues();
+  const double largest = sigma(0), smallest = sigma(nd - 1);
+  int rank = 0;
+  while (rank < nd && sigma(rank) > rank_tolerance(nd) * largest) ++rank;
+  if (rank < nd || !(smallest > 1e-14 * largest)) {
     // The column FullPivLU pivots last is the most dependent one.
     const int p = static_cast<int>(lu.permutationQ().indices()(nd - 1));
     const int a = cp.a_of_b[static_cast<std::size_t>(p)];
-    char cond[32];
-    std::snprintf(cond, sizeof cond, "%.3E", cp.g_dependent_condition);
+    char how[96];
+    if (rank < nd) {
+      std::snprintf(how, sizeof how, "singular: rank %d of %d", rank, nd);
+    } else {
+      std::snprintf(how, sizeof how,
+                    "numerically singular: smallest singular value %.3E, %.1E of the largest",
+                    smallest, smallest / largest);
+    }
+    const std::string which =
+        rank == 0 ? "; every column of it is zero"
+                  : "; its column " + std::to_string(p + 1) + " (IARANG(" + std::to_string(a + 1) +
+                        ") = " + std::to_string(p + 1) + ") depends on the others";
     sink.error(origins.of("IARANG", a + 1),
                "the dependent block G_d (the first NROWG = " + std::to_string(nd) +
-                   " columns after IARANG) is singular, condition number " + cond +
-                   "; its column " + std::to_string(p + 1) + " (IARANG(" + std::to_string(a + 1) +
-                   ") = " + std::to_string(p + 1) + ") depends on the others");
+                   " columns after IARANG) is " + how + which);
     sink.throw_if_errors();
   }
   cp.elimination = -lu.solve(gb.rightCols(n - nd));

@@ -65,6 +65,11 @@ bool is_infinite(double abs_alpha, double abs_beta, double norm_a, double norm_b
   return b <= tol * a;
 }
 
+// alpha/beta as 0/0: both at rounding level relative to the size of the pencil.
+bool is_indeterminate(double abs_alpha, double abs_beta, double norm_a, double norm_b, double tol) {
+  return abs_alpha <= tol * norm_a && abs_beta <= tol * norm_b;
+}
+
 }  // namespace
 
 // ---- real ---------------------------------------------------------------------------
@@ -118,8 +123,10 @@ EigenStatus RealGeneralizedEigenSolver::solve(bool vectors) {
   const double tol = tolerance_ >= 0.0 ? tolerance_ : default_infinite_tolerance(n_);
   eigenvalues_.resize(n_);
   infinite_.assign(static_cast<std::size_t>(n_), false);
+  indeterminate_ = 0;
   for (int j = 0; j < n_; ++j) {
     const double abs_alpha = std::hypot(alphar_(j), alphai_(j));
+    indeterminate_ += is_indeterminate(abs_alpha, std::abs(beta_(j)), norm_a, norm_b, tol);
     const bool inf = is_infinite(abs_alpha, std::abs(beta_(j)), norm_a, norm_b, tol);
     infinite_[static_cast<std::size_t>(j)] = inf;
     eigenvalues_(j) = inf ? cdouble(std::numeric_limits<double>::infinity(), 0.0)
@@ -226,7 +233,10 @@ EigenStatus ComplexGeneralizedEigenSolver::solve(bool vectors) {
   const double tol = tolerance_ >= 0.0 ? tolerance_ : default_infinite_tolerance(n_);
   eigenvalues_.resize(n_);
   infinite_.assign(static_cast<std::size_t>(n_), false);
+  indeterminate_ = 0;
   for (int j = 0; j < n_; ++j) {
+    indeterminate_ +=
+        is_indeterminate(std::abs(alpha_(j)), std::abs(beta_(j)), norm_a, norm_b, tol);
     const bool inf = is_infinite(std::abs(alpha_(j)), std::abs(beta_(j)), norm_a, norm_b, tol);
     infinite_[static_cast<std::size_t>(j)] = inf;
     eigenvalues_(j) =
@@ -266,6 +276,11 @@ const VectorXcd& GeneralizedEigenResult::eigenvalues() const {
 const std::vector<bool>& GeneralizedEigenResult::infinite() const {
   check_computed();
   return infinite_;
+}
+
+int GeneralizedEigenResult::indeterminate_count() const {
+  check_computed();
+  return indeterminate_;
 }
 
 int GeneralizedEigenResult::infinite_count() const {

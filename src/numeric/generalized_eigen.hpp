@@ -42,6 +42,9 @@ class GeneralizedEigenResult {
   const VectorXcd& eigenvalues() const;  // alpha/beta, +inf where infinite(j)
   const std::vector<bool>& infinite() const;
   int infinite_count() const;
+  // Pairs with alpha and beta both at rounding level of their matrices: 0/0, the mark of a
+  // singular pencil (massless.hpp), for which no root can be trusted.
+  int indeterminate_count() const;
   void set_infinite_tolerance(double t) { tolerance_ = t; }
 
  protected:
@@ -56,6 +59,7 @@ class GeneralizedEigenResult {
   EigenStatus status_ = EigenStatus::not_computed;
   VectorXcd eigenvalues_;
   std::vector<bool> infinite_;
+  int indeterminate_ = 0;
 };
 
 class RealGeneralizedEigenSolver : public GeneralizedEigenResult {

@@ -24,7 +24,9 @@ struct SynthesisResult {
   bool real_form = false;   // the real (dggev) form was used
   int system_size = 0;      // 2*(independent non-free) + all kept modes
   int independent_nonfree = 0;
-  int dropped_infinite = 0;
+  int dropped_infinite = 0;  // system_size - roots: the massless velocities and QZ's infinite
+  // The system's massless directions (velocities left out before solving), if any.
+  MasslessReport massless;
   std::vector<double> instance_names;  // PRENAM
   std::vector<int> instance_nj;
   // Intermediate output for IFOUT=1.

@@ -1,19 +1,25 @@
 // Segment 1: a component's free-coordinate complex modes (METHOD.md, "Segment 1").
 //
 // Mo, Co, Ko = PHI^T (M, C, K) PHI; keep the last NFREE ordered coordinates; solve the
-// 2*NFREE real state problem with dggev; drop infinite roots; order the rest.
+// 2*NFREE real state problem with dggev; drop infinite roots; order the rest. A singular free
+// mass takes the reduced state form of massless.hpp instead (METHOD.md, "Singular mass"):
+// NFREE + rank states, every finite root found, none from 0/0.
 //
 // Normalisation (our choice; segment 3's printed results do not depend on it, see the
 // tests): each mode phi = [y ; lambda y] (state_form.hpp) is scaled so that the component of
 // largest modulus of its lower half is exactly 1 + 0i. Complex pairs are normalised once
 // and the partner set to the exact conjugate, so pairs stay exact conjugates.
 #include <cmath>
+#include <cstdio>
 #include <string>
+#include <vector>
 
 #include "numeric/assembly.hpp"
 #include "numeric/component_modes.hpp"
 #include "numeric/eigen_bridge.hpp"
+#include "numeric/equilibrate.hpp"
 #include "numeric/generalized_eigen.hpp"
+#include "numeric/massless.hpp"
 #include "numeric/root_order.hpp"
 #include "numeric/segments.hpp"
 #include "numeric/state_form.hpp"
@@ -151,6 +157,111 @@ void store_modes(ComponentData& out, const VectorXcd& values, MatrixXcd vectors,
   out.eigenvectors = to_dense(sorted);
 }
 
+namespace {
+
+std::string component_name(double comnam) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2f", comnam);
+  return buf;
+}
+
+// The spatial coordinates (1-based) that directions of the free coordinates (columns) move,
+// as "coordinate 3" or "coordinates 3 and 5" for a message.
+std::string moved_coordinates(const MatrixXd& phi_f, const MatrixXd& free_directions) {
+  const VectorXd u = (phi_f * free_directions).cwiseAbs().rowwise().maxCoeff();
+  const double big = u.size() ? u.maxCoeff() : 0.0;
+  std::vector<int> moved;
+  for (Eigen::Index i = 0; i < u.size(); ++i)
+    if (u(i) > 1e-6 * big) moved.push_back(static_cast<int>(i) + 1);
+  std::string out = moved.size() == 1 ? "coordinate " : "coordinates ";
+  for (std::size_t k = 0; k < moved.size(); ++k) {
+    if (k > 0) out += k + 1 == moved.size() ? " and " : ", ";
+    out += std::to_string(moved[k]);
+  }
+  return out;
+}
+
+// Orthonormal columns spanning x's, each with its entry of largest modulus positive, so that
+// the basis does not depend on how a decomposition chose its signs.
+MatrixXd orthonormal_columns(const MatrixXd& x) {
+  if (x.cols() == 0) return x;
+  MatrixXd q =
+      Eigen::HouseholderQR<MatrixXd>(x).householderQ() * MatrixXd::Identity(x.rows(), x.cols());
+  for (Eigen::Index j = 0; j < q.cols(); ++j) {
+    Eigen::Index at = 0;
+    q.col(j).cwiseAbs().maxCoeff(&at);
+    if (q(at, j) < 0.0) q.col(j) = -q.col(j);
+  }
+  return q;
+}
+
+// The free coordinates' modes when their mass is singular: the reduced state form (NFREE +
+// rank states), equilibrated; its structure checked (regular, infinite roots simple) before
+// QZ, so that no root is drawn from a singular pencil; its eigenvectors [y ; s] stored as
+// [y ; lambda y], and the infinite roots' eigenvectors as the component's static vectors.
+void massless_modes(const deck::Component& c, const MatrixXd& phi_f, const MatrixXd& cff,
+                    const MatrixXd& kff, const MassRank& mass, ComponentData& out,
+                    const deck::Origins& origins, diag::Sink& sink) {
+  const Eigen::Index n = mass.order, r = mass.rank;
+  MatrixXd a, b;
+  reduced_state_form(cff, kff, mass, a, b);
+  const VectorXd scale = equilibrate(a, b);
+  const PencilStructure<double> structure = pencil_structure(a, b);
+  const auto at = origins.has("AMASS") ? origins.of("AMASS") : origins.of("COMNAM");
+  const std::string name = "segment 1: component " + component_name(c.comnam);
+  if (structure.status != PencilStructure<double>::Status::regular) {
+    const MatrixXd y = scale.head(n).asDiagonal() * structure.fault.topRows(n);
+    const std::string coords = moved_coordinates(phi_f, y);
+    if (structure.status == PencilStructure<double>::Status::singular) {
+      sink.error(at, name + ": " + coords +
+                         " can move with no mass, no damping and no stiffness: that motion is "
+                         "undetermined (the pencil is singular); give it a spring, a damper or "
+                         "a mass");
+    } else {
+      sink.error(at, name + ": the massless, undamped motion of " + coords +
+                         " is not determined by its stiffness (its roots at infinity are not "
+                         "simple); give it a spring of its own or a damper");
+    }
+    sink.throw_if_errors();
+  }
+  RealGeneralizedEigenSolver solver;
+  const EigenStatus st = solve_pencil(solver, a, b, true);
+  const auto k = static_cast<int>(structure.infinite.cols());
+  if (st != EigenStatus::ok || solver.infinite_count() != k) {
+    sink.error(
+        at, name + ": the eigensolution of the free coordinates (singular free mass) " +
+                (st != EigenStatus::ok
+                     ? std::string("failed: ") + to_string(st)
+                     : "is numerically ill-determined: " + std::to_string(solver.infinite_count()) +
+                           " roots at infinity where the structure has " + std::to_string(k)));
+    sink.throw_if_errors();
+  }
+  const MatrixXcd reduced = scale.asDiagonal() * solver.eigenvectors();
+  MatrixXcd lifted(2 * n, reduced.cols());
+  for (Eigen::Index j = 0; j < reduced.cols(); ++j) {
+    lifted.col(j).head(n) = reduced.col(j).head(n);
+    lifted.col(j).tail(n) = solver.eigenvalues()(j) * reduced.col(j).head(n);
+  }
+  std::vector<int> member;
+  for (int j = 0; j < solver.size(); ++j) member.push_back(solver.pair_member(j));
+  std::vector<bool> infinite = solver.infinite();
+  store_modes(out, solver.eigenvalues(), std::move(lifted), member, infinite);
+
+  const MatrixXd statics = scale.asDiagonal() * structure.infinite;
+  MatrixXd static_states(2 * n, k);
+  static_states.topRows(n) = statics.topRows(n);
+  static_states.bottomRows(n) = mass.v.leftCols(r) * statics.bottomRows(r);
+  out.static_vectors = to_dense(orthonormal_columns(static_states));
+
+  out.dropped_infinite = static_cast<int>(n - r) + k;
+  out.massless.order = static_cast<int>(n);
+  out.massless.rank = static_cast<int>(r);
+  out.massless.directions = to_dense(echelon_basis(phi_f * mass.null_space()));
+  out.massless.infinite_roots = out.dropped_infinite;
+}
+
+}  // namespace
+
 ComponentData compute_component_modes(const deck::Component& c, const deck::Origins& origins,
                                       diag::Sink& sink) {
   check_component(c, origins, sink);
@@ -159,13 +270,26 @@ ComponentData compute_component_modes(const deck::Component& c, const deck::Orig
   out.eigenvectors = ComplexMatrix(2 * c.nfree, 0);
   if (c.nfree == 0) return out;
 
+  const MatrixXd phi_f = free_columns(c);
+  const MassRank mass = mass_rank(free_part(phi_f, c.amass));
+  if (mass.singular()) {
+    massless_modes(c, phi_f, free_part(phi_f, c.damp), free_part(phi_f, c.stiff), mass, out,
+                   origins, sink);
+    return out;
+  }
   MatrixXd a, b;
   free_state_pencil(c, a, b);
   RealGeneralizedEigenSolver solver;
   const EigenStatus st = solve_pencil(solver, a, b, true);
-  if (st != EigenStatus::ok) {
-    sink.error(origins.of("COMNAM"), std::string("segment 1: the eigensolution of component ") +
-                                         std::to_string(c.comnam) + " failed: " + to_string(st));
+  if (st != EigenStatus::ok || solver.indeterminate_count() > 0) {
+    // 0/0 roots from a mass of full numerical rank: a mass so nearly singular that the 1974
+    // form is numerically singular. No root of it can be trusted.
+    sink.error(origins.of("COMNAM"),
+               std::string("segment 1: the eigensolution of component ") +
+                   component_name(c.comnam) + " failed: " +
+                   (st != EigenStatus::ok ? to_string(st)
+                                          : "the pencil is numerically singular (0/0 roots): "
+                                            "its free mass is nearly singular"));
     sink.throw_if_errors();
   }
   std::vector<int> member;

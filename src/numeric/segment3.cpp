@@ -3,16 +3,14 @@
 //
 // The pencil is assembled by assembly.hpp; here it is equilibrated, solved (real form with
 // dggev when every kept pair is whole, complex with zggev otherwise), and its finite roots are
-// put in print order with their rebuilt, normalised eigenvectors and residuals.
+// put in print order with their rebuilt, normalised eigenvectors and residuals. Where the
+// system may have massless directions it is solved without their velocities
+// (massless_system.hpp), and so is any pencil whose direct solution shows 0/0 roots.
 #include <cmath>
 #include <optional>
 #include <stdexcept>
 #include <type_traits>
 #include <utility>
-
-#if defined(__GLIBC__)
-#include <malloc.h>
-#endif
 
 #include "numeric/assembly.hpp"
 #include "numeric/column_blocks.hpp"
@@ -20,34 +18,20 @@
 #include "numeric/equilibrate.hpp"
 #include "numeric/gemm.hpp"
 #include "numeric/generalized_eigen.hpp"
+#include "numeric/massless_system.hpp"
 #include "numeric/root_order.hpp"
 #include "numeric/state_form.hpp"
 #include "numeric/synthesis.hpp"
+#include "numeric/system_eigensolution.hpp"
 
 namespace dynalist::numeric {
 
 namespace {
 
-// The solver's eigenvectors in its own storage, and how to read root j out of any product
-// X = M * V: dggev keeps a complex pair as two real columns (Re, Im), zggev is complex.
+// Which columns of the solver's eigenvectors hold a pair (real form), as the products read it.
 struct Packing {
   std::vector<int> member;  // per column: 0 real, +1 first of a pair, -1 second
 };
-
-Packing packing_of(const RealGeneralizedEigenSolver& s) {
-  Packing p;
-  for (int j = 0; j < s.size(); ++j) p.member.push_back(s.pair_member(j));
-  return p;
-}
-Packing packing_of(const ComplexGeneralizedEigenSolver& s) {
-  return Packing{std::vector<int>(static_cast<std::size_t>(s.size()), 0)};
-}
-MatrixXd take_vectors(RealGeneralizedEigenSolver& s) {
-  return s.take_packed_eigenvectors();
-}
-MatrixXcd take_vectors(ComplexGeneralizedEigenSolver& s) {
-  return s.take_eigenvectors();
-}
 
 // Root j of a product X = M * V[:, first..) computed for one block of columns of V.
 template <class M>
@@ -93,6 +77,23 @@ void store_pencil(SynthesisResult& r, MatrixXcd& a, MatrixXcd& b) {
   b = MatrixXcd();
 }
 
+// The equilibrated pencil solved as it is, handed to the solver by move (no copy of it).
+template <class S, class Solver>
+SystemEigensolution<S> solve_directly(Assembled<S>& sys) {
+  // (lambda A + B) w = 0 is LAPACK's B w = lambda (-A) w (state_form.hpp's solve_pencil).
+  sys.a = -sys.a;
+  Solver solver;
+  const EigenStatus st = solver.compute(std::move(sys.b), std::move(sys.a), true);
+  sys.a = EigenMatrix<S>();
+  sys.b = EigenMatrix<S>();
+  if (st != EigenStatus::ok) {
+    SystemEigensolution<S> failed;
+    failed.indeterminate = -1;
+    return failed;
+  }
+  return take_solution(solver);
+}
+
 // Solves the assembled pencil and fills result.roots. Memory: the pencil is equilibrated and
 // solved in place (the solver takes it by move), the solver's eigenvectors are taken out and
 // scaled in place, residuals and spatial vectors are formed per block of columns; so at the
@@ -107,33 +108,33 @@ void solve_and_fill(const Coupling& cp, Assembled<S>& sys, const SynthesisOption
   const bool reassemble = n >= kReassembleFrom;
   if (!reassemble) a_s = sys.a, b_s = sys.b;
   const VectorXd scale = equilibrate(sys.a, sys.b);
-  // (lambda A + B) w = 0 is LAPACK's B w = lambda (-A) w (state_form.hpp's solve_pencil).
-  sys.a = -sys.a;
-  Solver solver;
-#if defined(__GLIBC__)
-  // The reading, segments 1-2 and the assembly leave freed pages in the heap that glibc keeps;
-  // a large solve is the job's peak, so they go back to the kernel first (measured: the 50-car
-  // keep-6 train's peak RSS 30.5 -> 28.7 MB, the 50-car one's 62.5 -> 61.3 MB; N = 20 the
-  // same to the run-to-run spread; the time it takes is within the spread too). Only for the
-  // large pencils: a sweep solves small ones by the thousand and keeps its freed memory on
-  // purpose (hunt/sweep.cpp).
-  if (reassemble) malloc_trim(0);
-#endif
-  const EigenStatus st = solver.compute(std::move(sys.b), std::move(sys.a), true);
-  sys.a = EigenMatrix<S>();
-  sys.b = EigenMatrix<S>();
-  if (st != EigenStatus::ok) {
+  const bool massless_possible = may_have_massless_directions(cp);
+  SystemEigensolution<S> solution;
+  if (!massless_possible) solution = solve_directly<S, Solver>(sys);
+  if (solution.indeterminate < 0) {
     sink.error(origins.of("NCOMP"),
-               std::string("segment 3: the eigensolution of the synthesized system failed: ") +
-                   to_string(st));
+               "segment 3: the eigensolution of the synthesized system failed: QZ iteration did "
+               "not converge");
     sink.throw_if_errors();
   }
-  const VectorXcd& values = solver.eigenvalues();
+  if (massless_possible || solution.indeterminate > 0) {
+    // 0/0 roots: the pencil is singular after all; solved again without its null space.
+    if (!massless_possible) {
+      assemble_again(cp, sys, sys.a, sys.b);  // the same bits as the first assembly
+      equilibrate(sys.a, sys.b);              // the same scaling
+    }
+    solution = solve_without_massless_velocities(cp, sys, std::move(sys.a), std::move(sys.b), scale,
+                                                 result.massless, origins, sink);
+  }
+  sys.a = EigenMatrix<S>();
+  sys.b = EigenMatrix<S>();
+  const VectorXcd& values = solution.values;
   std::vector<cdouble> finite;
-  std::vector<int> finite_of_column(static_cast<std::size_t>(n), -1);
+  std::vector<int> finite_of_column(static_cast<std::size_t>(values.size()), -1);
   double largest = 0.0;
+  result.dropped_infinite = solution.massless;
   for (Eigen::Index j = 0; j < values.size(); ++j) {
-    if (solver.infinite()[static_cast<std::size_t>(j)]) {
+    if (solution.infinite[static_cast<std::size_t>(j)]) {
       ++result.dropped_infinite;
       continue;
     }
@@ -142,8 +143,8 @@ void solve_and_fill(const Coupling& cp, Assembled<S>& sys, const SynthesisOption
     largest = std::max(largest, std::abs(values(j)));
   }
   // Back to unscaled coordinates, in place, still in the solver's storage.
-  const Packing packing = packing_of(solver);
-  EigenMatrix<S> v = take_vectors(solver);
+  const Packing packing{std::move(solution.member)};
+  EigenMatrix<S> v = std::move(solution.vectors);
   for (Eigen::Index j = 0; j < v.cols(); ++j)
     for (Eigen::Index i = 0; i < n; ++i) v(i, j) *= scale(i);
 
@@ -251,7 +252,7 @@ SynthesisResult synthesize(Coupling cp, const deck::Origins& origins, diag::Sink
     solve_and_fill<double, RealGeneralizedEigenSolver>(cp, sys, options, origins, sink, result);
   } else {
     std::vector<MatrixXcd> psi;
-    for (const auto& inst : cp.instances) psi.push_back(view(inst.data->eigenvectors));
+    for (const auto& inst : cp.instances) psi.push_back(mode_columns(*inst.data));
     Assembled<cdouble> sys = assemble(cp, psi);
     psi = std::vector<MatrixXcd>();
     cp.elimination = MatrixXd();

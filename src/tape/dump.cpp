@@ -64,7 +64,7 @@ std::string dump_listing(const Tape& tape) {
   std::string out;
   out += "1DYNALIST TAPE DUMP\n";
   out += printf_string("0KIND OF TAPE: %s, FORMAT VERSION%3u\n", kind_title(tape.kind),
-                       static_cast<unsigned>(kFormatVersion));
+                       static_cast<unsigned>(format_version_for(tape)));
   out += printf_string(" THE NUMBER OF COMPONENTS ON THE TAPE =%5zu\n", tape.components.size());
   for (const auto& c : tape.components) {
     out += "0COMPONENT " + printf_string("%6s", name_text(c.name).c_str()) + "\n";
@@ -72,6 +72,10 @@ std::string dump_listing(const Tape& tape) {
                          c.nfree);
     out += printf_string(" THE NUMBER OF MODES ON THE TAPE =%5d\n", c.mode_count());
     out += printf_string(" INFINITE EIGENVALUES DROPPED =%5d\n", c.dropped_infinite);
+    if (c.static_vectors.cols > 0) {
+      out += printf_string(" STATIC VECTORS (MASSLESS, UNDAMPED COORDINATES) =%5d\n",
+                           c.static_vectors.cols);
+    }
     if (c.mode_count() == 0) continue;
     out += "0 MODE  SEG1          REAL     IMAGINARY\n";
     for (int k = 0; k < c.mode_count(); ++k) {
@@ -85,9 +89,9 @@ std::string dump_listing(const Tape& tape) {
 }
 
 std::string dump_json(const Tape& tape) {
-  std::string out =
-      "{\n  \"format\": \"dynalist-tape\",\n  \"version\": " + std::to_string(kFormatVersion) +
-      ",\n  \"kind\": \"" + kind_name(tape.kind) + "\",\n  \"components\": [";
+  std::string out = "{\n  \"format\": \"dynalist-tape\",\n  \"version\": " +
+                    std::to_string(format_version_for(tape)) + ",\n  \"kind\": \"" +
+                    kind_name(tape.kind) + "\",\n  \"components\": [";
   const std::string in = "      ";
   for (std::size_t n = 0; n < tape.components.size(); ++n) {
     const auto& c = tape.components[n];
@@ -112,7 +116,11 @@ std::string dump_json(const Tape& tape) {
     for (std::size_t k = 0; k < c.original_mode_numbers.size(); ++k) {
       out += (k ? ", " : "") + std::to_string(c.original_mode_numbers[k]);
     }
-    out += "]\n    }";
+    out += "]";
+    if (c.static_vectors.cols > 0) {
+      out += ",\n" + in + "\"static_vectors\": " + json_real_matrix(c.static_vectors, in);
+    }
+    out += "\n    }";
   }
   out += tape.components.empty() ? "]\n}\n" : "\n  ]\n}\n";
   return out;

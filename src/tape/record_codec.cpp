@@ -133,7 +133,10 @@ Header decode_header(std::string_view payload) {
   return h;
 }
 
-std::string encode_component(const numeric::ComponentData& c) {
+std::string encode_component(const numeric::ComponentData& c, std::uint32_t version) {
+  if (version < 2 && c.static_vectors.cols > 0) {
+    throw std::logic_error("encode_component: tape format 1 cannot hold static vectors");
+  }
   ByteWriter w;
   w.f64(c.name);
   w.i32(c.nj);
@@ -153,10 +156,11 @@ std::string encode_component(const numeric::ComponentData& c) {
   put_complex_matrix(w, c.eigenvectors);
   w.u64(c.original_mode_numbers.size());
   for (int m : c.original_mode_numbers) w.i32(m);
+  if (version >= 2) put_matrix(w, c.static_vectors);
   return std::move(w.buffer());
 }
 
-numeric::ComponentData decode_component(std::string_view payload) {
+numeric::ComponentData decode_component(std::string_view payload, std::uint32_t version) {
   ByteReader r(payload);
   numeric::ComponentData c;
   c.name = r.f64();
@@ -178,6 +182,7 @@ numeric::ComponentData decode_component(std::string_view payload) {
   c.eigenvectors = get_complex_matrix(r, "eigenvector matrix");
   c.original_mode_numbers.resize(get_count(r, "original mode number", 4));
   for (auto& m : c.original_mode_numbers) m = r.i32();
+  if (version >= 2) c.static_vectors = get_matrix(r, "static vectors");
   if (r.remaining() != 0) {
     throw std::runtime_error(std::to_string(r.remaining()) +
                              " bytes left over after the component's last field");
@@ -212,6 +217,10 @@ std::optional<std::string> inconsistency(const numeric::ComponentData& c) {
     return "eigenvector matrix is " + shape(c.eigenvectors.rows, c.eigenvectors.cols) + " for " +
            std::to_string(modes) + " eigenvalues and NFREE " + std::to_string(c.nfree) +
            " (expected 2*NFREE x modes)";
+  }
+  if (c.static_vectors.cols > 0 && c.static_vectors.rows != 2 * c.nfree) {
+    return "static vector matrix is " + shape(c.static_vectors.rows, c.static_vectors.cols) +
+           " for NFREE " + std::to_string(c.nfree) + " (expected 2*NFREE x count)";
   }
   if (!c.original_mode_numbers.empty() && c.original_mode_numbers.size() != modes) {
     return std::to_string(c.original_mode_numbers.size()) + " original mode numbers for " +

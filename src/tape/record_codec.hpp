@@ -30,8 +30,9 @@ std::string encode_header(const Header& h);
 // Checks the magic, the version (newer than ours is refused) and the kind.
 Header decode_header(std::string_view payload);
 
-std::string encode_component(const numeric::ComponentData& c);
-numeric::ComponentData decode_component(std::string_view payload);
+// The component's record in a tape of format `version` (1 cannot hold static vectors).
+std::string encode_component(const numeric::ComponentData& c, std::uint32_t version);
+numeric::ComponentData decode_component(std::string_view payload, std::uint32_t version);
 
 // Why a component could not be a valid record (sizes that disagree), or nullopt.
 std::optional<std::string> inconsistency(const numeric::ComponentData& c);

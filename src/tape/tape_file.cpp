@@ -157,7 +157,7 @@ Tape read_tape(const std::filesystem::path& path) {
     }
     const std::string payload = in.next(record);
     try {
-      tape.components.push_back(detail::decode_component(payload));
+      tape.components.push_back(detail::decode_component(payload, header.version));
     } catch (const std::exception& e) {
       throw TapeError(path, record, e.what());
     }
@@ -170,10 +170,17 @@ Tape read_tape(const std::filesystem::path& path) {
   return tape;
 }
 
+std::uint32_t format_version_for(const Tape& tape) {
+  for (const auto& c : tape.components)
+    if (c.static_vectors.cols > 0) return 2;
+  return 1;
+}
+
 std::string encode_tape(const Tape& tape) {
+  const std::uint32_t version = format_version_for(tape);
   std::string out = detail::frame(detail::encode_header(
-      {kFormatVersion, tape.kind, static_cast<std::uint64_t>(tape.components.size())}));
-  for (const auto& c : tape.components) out += detail::frame(detail::encode_component(c));
+      {version, tape.kind, static_cast<std::uint64_t>(tape.components.size())}));
+  for (const auto& c : tape.components) out += detail::frame(detail::encode_component(c, version));
   return out;
 }
 
@@ -186,12 +193,13 @@ void write_tape_file(const std::filesystem::path& path, const Tape& tape) {
   // Every write through io::CheckedFile; its errors name the record being written.
   int record = 0;
   try {
+    const std::uint32_t version = format_version_for(tape);
     io::CheckedFile out(path);
     out.write(detail::frame(detail::encode_header(
-        {kFormatVersion, tape.kind, static_cast<std::uint64_t>(tape.components.size())})));
+        {version, tape.kind, static_cast<std::uint64_t>(tape.components.size())})));
     for (std::size_t i = 0; i < tape.components.size(); ++i) {
       record = static_cast<int>(i + 1);
-      out.write(detail::frame(detail::encode_component(tape.components[i])));
+      out.write(detail::frame(detail::encode_component(tape.components[i], version)));
     }
     out.finish();
   } catch (const io::FileError& e) {

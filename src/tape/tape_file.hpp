@@ -15,7 +15,11 @@
 
 namespace dynalist::tape {
 
-inline constexpr std::uint32_t kFormatVersion = 1;
+// The newest format this program reads and writes. Version 2 adds each component's static
+// vectors (massless coordinates without damping, component_data.hpp); a tape none of whose
+// components has any is written as version 1, byte for byte as before.
+inline constexpr std::uint32_t kFormatVersion = 2;
+
 inline constexpr char kMagic[] = "DYNALIST-TAPE";  // 13 bytes on the tape, no terminator
 
 enum class Kind { component_data, edited };
@@ -29,6 +33,9 @@ struct Tape {
   Kind kind = Kind::component_data;
   std::vector<numeric::ComponentData> components;
 };
+
+// The version a tape is written in: the oldest that holds all of it.
+std::uint32_t format_version_for(const Tape& tape);
 
 // Every failure to read or write a tape. record: 1-based component record, 0 = the header
 // (and errors about the file as a whole: cannot open, cannot create). what() names both.

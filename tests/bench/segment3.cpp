@@ -9,7 +9,7 @@
 
 #include "../numeric/random_system.hpp"
 #include "../numeric/tvs14.hpp"
-#include "numeric/direct.hpp"
+#include "direct.hpp"
 #include "numeric/generalized_eigen.hpp"
 #include "numeric/segments.hpp"
 #include "numeric/synthesis.hpp"
@@ -118,14 +118,14 @@ void BM_TvsSpeedSweep1000(benchmark::State& state) {
   const std::vector<numeric::ComponentData> file = {
       numeric::compute_component_modes(numeric::testing::truck(), origins, sink),
       numeric::compute_component_modes(numeric::testing::body(), origins, sink)};
-  const auto system = numeric::couple_directly(file, numeric::testing::table7(), origins, sink);
+  const auto system = reference::couple_directly(file, numeric::testing::table7(), origins, sink);
   const deck::Matrix body_c = file[1].damping;
   for (auto _ : state) {
     for (int i = 0; i < 1000; ++i) {
       const double v = 50.0 + 0.5 * i;
       const deck::Matrix tc = truck_damping(v);
-      const deck::Matrix c = numeric::reduce_spatial(system, {tc, body_c, tc});
-      benchmark::DoNotOptimize(numeric::system_roots(system.mass, c, system.stiffness));
+      const deck::Matrix c = reference::reduce_spatial(system, {tc, body_c, tc});
+      benchmark::DoNotOptimize(reference::system_roots(system.mass, c, system.stiffness));
     }
   }
   state.SetLabel("1000 speeds, 28 states");

@@ -1,6 +1,8 @@
 // Numerically hostile but valid decks through the built binary (--json and the IFOUT=1
-// listing): stiffness entries from 1E-12 to 1E12 in one matrix, a repeated root pair, and
-// rigid-body zero roots (a free body with lateral and yaw). Every root must pass the residual
+// listing): stiffness entries from 1E-12 to 1E12 in one matrix, a repeated root pair,
+// rigid-body zero roots (a free body with lateral and yaw), and massless coordinates (METHOD.md,
+// "Singular mass": free, rigid-body and constraint coordinates without mass, some without
+// damping either). Every root must pass the residual
 // check, in the JSON results and in the listing's residual table, and the roots away from the
 // rigid-body zero cluster must be those of the directly coupled system (all modes are kept,
 // so the synthesis is exact: METHOD.md).
@@ -14,7 +16,7 @@
 
 #include "../cli/process.hpp"
 #include "deck/read.hpp"
-#include "numeric/direct.hpp"
+#include "direct.hpp"
 #include "numeric/segments.hpp"
 
 namespace dynalist::testing {
@@ -74,7 +76,7 @@ std::vector<cdouble> direct_roots(const fs::path& deck) {
     if (const auto* s1 = std::get_if<deck::Segment1>(&step.body))
       file.push_back(numeric::compute_component_modes(s1->component, step.origins, sink));
     if (const auto* s3 = std::get_if<deck::Segment3>(&step.body))
-      return numeric::direct_coupled_roots(file, *s3, step.origins, sink);
+      return reference::direct_coupled_roots(file, *s3, step.origins, sink);
   }
   return {};
 }
@@ -136,6 +138,44 @@ TEST(HostileDecks, RigidBodyZeroRoots) {
   for (const cdouble& z : r.roots) zeros += std::abs(z) < 1e-6;
   EXPECT_EQ(zeros, 4) << "lateral and yaw of the free body: two double zero roots";
   expect_direct(r.roots, direct_roots(deck), 1e-3, 1e-9);
+}
+
+// The three massless cases that the 1974 form answered wrongly with residuals of 1e-18.
+// A mass on a spring and damper to a massless node on its own spring and damper: it printed
+// -51.895 and +0.0579, a fake instability, and dropped the true pair as infinite.
+TEST(HostileDecks, MassOnAMasslessNode) {
+  const auto deck = hostile("massless-node.deck");
+  const BinaryRun r = run_binary(deck);
+  expect_residuals_pass(r);
+  ASSERT_EQ(r.roots.size(), 3u);
+  const cdouble truth[] = {
+      {-51.17774394, 0.0}, {-0.61112803, -4.80356274}, {-0.61112803, 4.80356274}};
+  for (const cdouble& t : truth) {
+    double best = INFINITY;
+    for (const cdouble& z : r.roots) best = std::min(best, std::abs(z - t));
+    EXPECT_LT(best, 1e-7 * std::abs(t)) << t;
+  }
+  for (const cdouble& z : r.roots) EXPECT_LT(z.real(), 0.0) << "no fake instability: " << z;
+  expect_direct(r.roots, direct_roots(deck), 0.0, 1e-9);
+}
+
+// A larger random system with massless constraint and rigid-body coordinates, every mode kept:
+// the 1974 form printed more roots than the system has, one of them unstable.
+TEST(HostileDecks, MasslessConstraintAndRigidBodyCoordinates) {
+  const auto deck = hostile("massless-nonfree.deck");
+  const BinaryRun r = run_binary(deck);
+  expect_residuals_pass(r);
+  expect_direct(r.roots, direct_roots(deck), 0.0, 1e-7);
+  for (const cdouble& z : r.roots) EXPECT_LT(z.real(), 0.0) << z;
+}
+
+// Massless free coordinates, two of them undamped (static vectors on the tape), every mode
+// kept: full retention must stay exact for the massless part.
+TEST(HostileDecks, MasslessFreeCoordinatesSomeUndamped) {
+  const auto deck = hostile("massless-free.deck");
+  const BinaryRun r = run_binary(deck);
+  expect_residuals_pass(r);
+  expect_direct(r.roots, direct_roots(deck), 0.0, 1e-7);
 }
 
 }  // namespace

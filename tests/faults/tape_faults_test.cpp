@@ -109,11 +109,11 @@ TEST_F(TapeFaults, CorruptedRecordFailsItsCrc) {
 TEST_F(TapeFaults, NewerFormatVersionIsRefused) {
   // Header payload: 13 bytes of magic, then the u32 version; its CRC follows the 29 bytes.
   std::string bytes = read_text(component_tape());
-  put_u32(bytes, 8 + 13, 2);
+  put_u32(bytes, 8 + 13, 3);
   put_u32(bytes, 8 + 29, crc32(bytes.substr(8, 29)));
   write_text(component_tape(), bytes);
   expect_error(read_back(),
-               "header record: tape format version 2 is newer than this program reads (1)");
+               "header record: tape format version 3 is newer than this program reads (2)");
 }
 
 TEST_F(TapeFaults, TapeOfTheOtherKind) {

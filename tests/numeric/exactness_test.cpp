@@ -5,7 +5,7 @@
 #include <numeric>
 #include <random>
 
-#include "numeric/direct.hpp"
+#include "direct.hpp"
 #include "numeric/segments.hpp"
 #include "numeric/synthesis.hpp"
 #include "random_system.hpp"
@@ -57,7 +57,8 @@ void expect_exact(const std::vector<ComponentData>& file, const deck::Segment3& 
   options.form = form;
   const SynthesisResult r = synthesize(edited, syn, origins, sink, options);
   int dropped = -1;
-  const std::vector<cdouble> direct = direct_coupled_roots(file, syn, origins, sink, &dropped);
+  const std::vector<cdouble> direct =
+      reference::direct_coupled_roots(file, syn, origins, sink, &dropped);
   EXPECT_EQ(dropped, 0);
   ASSERT_EQ(r.roots.size(), direct.size());
   EXPECT_LT(worst_match(lambdas(r), direct), 1e-9);
@@ -100,7 +101,7 @@ TEST(Exactness, TruncationChangesTheRootsButKeepsThemAccurate) {
                                            compute_component_modes(testing::body(), origins, sink)};
   const auto edited = edit_modes(file, testing::table9_edit(), origins, sink);
   const SynthesisResult r = synthesize(edited, testing::table7(), origins, sink);
-  const auto direct = direct_coupled_roots(file, testing::table7(), origins, sink);
+  const auto direct = reference::direct_coupled_roots(file, testing::table7(), origins, sink);
   EXPECT_EQ(direct.size(), 28u);
   EXPECT_EQ(r.roots.size(), 16u);
   EXPECT_GT(worst_match(lambdas(r), direct), 1e-6);

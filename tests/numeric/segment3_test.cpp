@@ -198,12 +198,12 @@ TEST(Segment3Errors, GMustNotTouchAFreeCoordinate) {
   EXPECT_NE(e.message.find("free coordinate"), std::string::npos);
 }
 
-TEST(Segment3Errors, SingularDependentBlockGivesItsConditionNumber) {
+TEST(Segment3Errors, SingularDependentBlockGivesItsRank) {
   deck::Segment3 s = testing::table7();
   for (int j = 0; j < 18; ++j) s.g(3, j) = s.g(1, j);  // rows 2 and 4 alike
   const auto e = the_error(s);
   EXPECT_EQ(e.where.card, 50);
-  EXPECT_NE(e.message.find("condition number"), std::string::npos);
+  EXPECT_NE(e.message.find("singular: rank 3 of 4"), std::string::npos) << e.message;
 }
 
 TEST(Segment3Errors, NrowgBeyondTheNonFreeCoordinates) {

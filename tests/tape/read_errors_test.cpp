@@ -107,13 +107,13 @@ TEST(TapeReadErrors, WrongMagic) {
 TEST(TapeReadErrors, NewerVersionIsRefused) {
   ScratchDir dir;
   std::string bytes = encode_tape(random_tape(10));
-  bytes[21] = 2;  // version 2, with a CRC that matches so only the version is wrong
+  bytes[21] = 3;  // version 3, with a CRC that matches so only the version is wrong
   const std::uint32_t crc = crc32(std::string_view(bytes).substr(8, 29));
   for (int i = 0; i < 4; ++i)
     bytes[37 + static_cast<std::size_t>(i)] = static_cast<char>((crc >> (8 * i)) & 0xFF);
   const TapeError e = read_error(dir, bytes);
   EXPECT_EQ(e.record(), 0);
-  EXPECT_NE(e.message().find("version 2 is newer"), std::string::npos) << e.what();
+  EXPECT_NE(e.message().find("version 3 is newer"), std::string::npos) << e.what();
 }
 
 TEST(TapeReadErrors, TrailingBytesAfterTheLastRecord) {
