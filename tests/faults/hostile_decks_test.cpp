@@ -35,6 +35,7 @@ struct BinaryRun {
   std::vector<cdouble> roots;
   std::vector<double> residuals;         // from the JSON results
   std::vector<double> listed_residuals;  // from the IFOUT=1 listing
+  std::string listing;
 };
 
 BinaryRun run_binary(const fs::path& deck) {
@@ -45,6 +46,7 @@ BinaryRun run_binary(const fs::path& deck) {
                               dir.path);
   EXPECT_EQ(r.status, 0) << r.err;
   BinaryRun out;
+  out.listing = r.out;
   if (r.status != 0) return out;
   const auto results = nlohmann::json::parse(read_text(json));
   for (const auto& root : results.at("syntheses").at(0).at("roots")) {
@@ -157,6 +159,13 @@ TEST(HostileDecks, MassOnAMasslessNode) {
   }
   for (const cdouble& z : r.roots) EXPECT_LT(z.real(), 0.0) << "no fake instability: " << z;
   expect_direct(r.roots, direct_roots(deck), 0.0, 1e-9);
+  // The node is shared by the two instances: the system's mass is singular, said in segment 3.
+  for (const char* line :
+       {"0THE SYSTEM MASS IS SINGULAR:    1 MASSLESS DIRECTION(S) IN THE COORDINATES U OF THE "
+        "INSTANCES (PRENAM ORDER):\n",
+        " DIRECTION    1:  1.00000E+00 U(2) OF INSTANCE 1  1.00000E+00 U(1) OF INSTANCE 2\n",
+        " THEIR VELOCITIES ARE NOT STATES:    1 ROOT(S) AT INFINITY (NOT SOLVED FOR).\n"})
+    EXPECT_NE(r.listing.find(line), std::string::npos) << line;
 }
 
 // A larger random system with massless constraint and rigid-body coordinates, every mode kept:
@@ -176,6 +185,17 @@ TEST(HostileDecks, MasslessFreeCoordinatesSomeUndamped) {
   const BinaryRun r = run_binary(deck);
   expect_residuals_pass(r);
   expect_direct(r.roots, direct_roots(deck), 0.0, 1e-7);
+  // Truck free coordinates 1, 2, 3 (U(2), U(4), U(5)) are massless, 2 and 3 undamped too.
+  for (const char* line :
+       {"0THE FREE MASS MATRIX IS SINGULAR: RANK    3 OF    6.    3 MASSLESS DIRECTION(S) IN THE "
+        "COMPONENT COORDINATES U:\n",
+        " DIRECTION    1:  1.00000E+00 U(2)\n", " DIRECTION    2:  1.00000E+00 U(4)\n",
+        " DIRECTION    3:  1.00000E+00 U(5)\n",
+        " THEIR VELOCITIES ARE NOT STATES:    7 FINITE MODES,    5 ROOT(S) AT INFINITY (NOT SOLVED "
+        "FOR).\n",
+        "     2 STATIC VECTOR(S) OF THE MASSLESS, UNDAMPED COORDINATES GO WITH THE MODES TO "
+        "SEGMENT 3.\n"})
+    EXPECT_NE(r.listing.find(line), std::string::npos) << line;
 }
 
 }  // namespace
