@@ -44,6 +44,8 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--tape-dir", run.tape_dir, "tape directory (default: DECK.tapes beside the deck)");
   run_cmd->add_flag("--reproducible", run.reproducible,
                     "fixed date and CPU time in the listing, for comparisons");
+  run_cmd->add_flag("--no-wait", run.no_wait,
+                    "stop with an error instead of waiting for a tape directory in use");
   add_read_options(*run_cmd, charset, expand_tabs);
   run_cmd->callback([&] {
     run.read = {parse_charset(charset), expand_tabs};

@@ -74,18 +74,26 @@ diag::Diagnostic time_limit_error(diag::SourceRef step, long long seconds) {
           {}};
 }
 
+// The job waits for a tape directory another job holds, saying so on standard error at once,
+// or with --no-wait stops at the step that wanted it.
+tape::LockOptions tape_lock_options(const RunOptions& options, std::ostream& err) {
+  return {!options.no_wait,
+          [&err](const std::string& m) { err << "dynalist run: " << m << std::endl; }};
+}
+
 // Runs the steps of one job, printing as it goes.
 class JobRunner {
  public:
   // `stream` is the listing file a streaming printer writes to (null for a collecting one).
   JobRunner(const RunOptions& options, LoadedJob& job, listing::Printer& printer,
-            std::ostream* stream, diag::Sink& sink)
+            std::ostream* stream, diag::Sink& sink, std::ostream& err)
       : options_(options),
         job_(job),
         p_(printer),
         stream_(stream),
         sink_(sink),
-        tapes_(options.tape_dir.empty() ? default_tape_dir(options.input) : options.tape_dir) {
+        tapes_(options.tape_dir.empty() ? default_tape_dir(options.input) : options.tape_dir,
+               tape_lock_options(options, err)) {
     const auto& jc = job_.run.job.job;
     if (jc && jc->time_limit_seconds) time_limit::arm(*jc->time_limit_seconds);
   }
@@ -101,6 +109,9 @@ class JobRunner {
       if (auto* s2 = std::get_if<deck::Segment2>(&step.body)) segment2(step, *s2);
       if (auto* s3 = std::get_if<deck::Segment3>(&step.body)) segment3(step, *s3);
     }
+    // Every step is done: the time limit is over, and its handler must not remove the
+    // temporaries that the commit is putting in place.
+    time_limit::disarm();
     tapes_.commit();
   }
 
@@ -171,6 +182,15 @@ class JobRunner {
             "NEWTAP asks to append, but there is no component data file yet; a new one is started");
         new_file = true;
       }
+    }
+    if (auto earlier = tape::first_record_named(file, data.name)) {
+      sink_.warning(step.origins.has("COMNAM") ? step.origins.of("COMNAM") : step.where,
+                    "COMNAM=" + listing_name(data.name) +
+                        " is already on the component data file as record " +
+                        std::to_string(*earlier) + "; this one is appended as record " +
+                        std::to_string(file.components.size() + 1) +
+                        ", and PRENAM=" + listing_name(data.name) + " finds record " +
+                        std::to_string(*earlier) + ", the first (docs/tape.md)");
     }
     file.components.push_back(data);
     tapes_.stage_component_file(std::move(file));
@@ -399,7 +419,8 @@ int run_job(const RunOptions& options, std::ostream& err) {
 
   std::vector<numeric::SynthesisResult> results;
   if (status == exit_ok) {
-    JobRunner runner(options, *job, printer, printer.streaming() ? &listing_file : nullptr, sink);
+    JobRunner runner(options, *job, printer, printer.streaming() ? &listing_file : nullptr, sink,
+                     err);
     try {
       runner.run_all();
       results = runner.take_results();

@@ -17,6 +17,7 @@ struct RunOptions {
   std::string tape_dir;      // empty: <deck without extension>.tapes next to the deck
   card::ReadOptions read;
   bool reproducible = false;  // fixed date and CPU time in the listing (regression tests)
+  bool no_wait = false;       // a tape directory in use by another job stops the job (exit 2)
 };
 
 std::string default_tape_dir(const std::string& input);

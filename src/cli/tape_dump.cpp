@@ -8,7 +8,7 @@ namespace dynalist::cli {
 
 int run_tape_dump(const TapeDumpOptions& options, std::ostream& out, std::ostream& err) {
   try {
-    tape::Tape t = tape::read_tape(options.file);
+    tape::Tape t = tape::read_committed_tape(options.file);
     out << (options.json ? tape::dump_json(t) : tape::dump_listing(t));
     return exit_ok;
   } catch (const tape::TapeError& e) {

@@ -1,36 +1,69 @@
-// TapeDirectory: staged writes under temporary names, renamed at commit (rename(2) within
-// one directory is atomic, so a reader sees either the old tape or the new one, whole).
+// TapeDirectory: the lock at the first access, staged writes under temporary names, and the
+// commit through pair_commit (a reader sees either the old tapes or the new ones, whole).
 #include "tape/tape_directory.hpp"
 
-#include <fcntl.h>
-#include <unistd.h>
-
-#include <cerrno>
-#include <cstring>
+#include "tape/pair_commit.hpp"
 
 namespace dynalist::tape {
 
 namespace fs = std::filesystem;
 
-TapeDirectory::TapeDirectory(fs::path dir) : dir_(std::move(dir)) {}
+namespace {
+
+// Whether the directory holds nothing but its lock file (or nothing).
+bool holds_only_lock(const fs::path& dir) {
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec))
+    if (e.path().filename() != kLockFileName) return false;
+  return !ec;
+}
+
+}  // namespace
+
+TapeDirectory::TapeDirectory(fs::path dir, LockOptions lock)
+    : dir_(std::move(dir)), lock_options_(std::move(lock)) {}
 
 TapeDirectory::~TapeDirectory() {
   std::error_code ec;
   for (auto* slot : {&component_, &edited_}) {
     if (*slot) fs::remove((*slot)->temporary, ec);
   }
-  // A failed job that created the directory leaves nothing behind (remove only succeeds
-  // on an empty directory, so nothing else is touched).
-  if (created_directory_ && !committed_) fs::remove(dir_, ec);
+  // A job that created the directory and leaves no tape in it removes it again (its lock file
+  // first, while holding it; remove only succeeds on an empty directory).
+  const bool remove_directory = created_directory_ && lock_.held() && holds_only_lock(dir_);
+  lock_.release(remove_directory);
+  if (remove_directory) fs::remove(dir_, ec);
+}
+
+void TapeDirectory::mount(const fs::path& for_file, bool writing) {
+  if (mounted_) return;
+  try {
+    // Never acquired twice: closing a second descriptor of the lock file would release it.
+    if (!lock_.held()) {
+      lock_ = TapeLock::acquire(dir_, lock_options_);
+      created_directory_ = created_directory_ || lock_.created_directory();
+    }
+    if (lock_.held()) detail::recover(dir_);
+  } catch (const TapeDirectoryBusy&) {
+    throw;
+  } catch (const TapeError& e) {
+    std::error_code ec;
+    // No directory, and none can be made: there is nothing to read; a write says why.
+    if (!writing && !fs::exists(dir_, ec)) return;
+    throw TapeError(for_file, 0, e.message());  // named by the tape the step wanted
+  }
+  mounted_ = true;
 }
 
 std::optional<Tape> TapeDirectory::load(const std::optional<Pending>& pending, const fs::path& path,
-                                        Kind kind) const {
+                                        Kind kind) {
   if (pending) return pending->tape;
+  mount(path, false);
   std::error_code ec;
-  if (!fs::exists(path, ec)) return std::nullopt;
-  if (fs::is_directory(path, ec)) throw TapeError(path, 0, "this is a directory, not a tape");
-  Tape t = read_tape(path);
+  const fs::path file = detail::committed_file(path);
+  if (!fs::exists(file, ec)) return std::nullopt;
+  if (fs::is_directory(file, ec)) throw TapeError(path, 0, "this is a directory, not a tape");
+  Tape t = read_committed_tape(path);
   if (t.kind != kind) {
     throw TapeError(
         path, 0,
@@ -39,32 +72,18 @@ std::optional<Tape> TapeDirectory::load(const std::optional<Pending>& pending, c
   return t;
 }
 
-std::optional<Tape> TapeDirectory::component_file() const {
+std::optional<Tape> TapeDirectory::component_file() {
   return load(component_, component_path(), Kind::component_data);
 }
-std::optional<Tape> TapeDirectory::edited_file() const {
+std::optional<Tape> TapeDirectory::edited_file() {
   return load(edited_, edited_path(), Kind::edited);
-}
-
-void TapeDirectory::ensure_directory(const fs::path& for_file) {
-  std::error_code ec;
-  if (dir_.empty() || fs::is_directory(dir_, ec)) return;  // empty: the current directory
-  // create_directories reports a regular file in the way as an error, as it should.
-  const bool created = fs::create_directories(dir_, ec);
-  if (ec) throw TapeError(for_file, 0, "cannot create the tape directory: " + ec.message());
-  if (created) created_directory_ = true;
-}
-
-fs::path TapeDirectory::temporary_name(const fs::path& final_path) {
-  return fs::path(final_path.string() + ".tmp-" + std::to_string(::getpid()) + "-" +
-                  std::to_string(++serial_));
 }
 
 void TapeDirectory::stage(std::optional<Pending>& slot, Tape tape, Kind kind,
                           const fs::path& final_path) {
-  ensure_directory(final_path);
+  mount(final_path, true);
   tape.kind = kind;
-  const fs::path temporary = temporary_name(final_path);
+  const fs::path temporary = detail::temporary_for(final_path, ++serial_);
   try {
     write_tape_file(temporary, tape);
   } catch (const TapeError& e) {
@@ -89,25 +108,33 @@ std::vector<fs::path> TapeDirectory::temporaries() const {
   std::vector<fs::path> out;
   for (const auto* slot : {&component_, &edited_})
     if (*slot) out.push_back((*slot)->temporary);
+  if (created_directory() && lock_.held()) out.push_back(lock_.path());
   return out;
 }
 
 void TapeDirectory::commit() {
-  for (auto [slot, final_path] :
-       {std::pair{&component_, component_path()}, std::pair{&edited_, edited_path()}}) {
-    if (!*slot) continue;
-    std::error_code ec;
-    fs::rename((*slot)->temporary, final_path, ec);
-    if (ec)
-      throw TapeError(final_path, 0, "cannot rename the new tape into place: " + ec.message());
-    slot->reset();
-  }
+  std::vector<detail::Rename> renames;
+  if (component_) renames.push_back({component_->temporary, component_path()});
+  if (edited_) renames.push_back({edited_->temporary, edited_path()});
+  detail::commit_renames(dir_, renames, [this] {
+    component_.reset();
+    edited_.reset();
+  });
   committed_ = true;
-  // Make the renames durable; failure to sync a directory is not worth failing the job.
-  const int fd = ::open(dir_.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (fd >= 0) {
-    ::fsync(fd);
-    ::close(fd);
+}
+
+Tape read_committed_tape(const fs::path& path) {
+  for (int attempt = 0;; ++attempt) {
+    const fs::path file = detail::committed_file(path);
+    if (file == path) return read_tape(path);
+    try {
+      return read_tape(file);
+    } catch (const TapeError& e) {
+      std::error_code ec;
+      // Renamed into place between the look at the record and the open: look again.
+      if (attempt < 3 && !fs::exists(file, ec)) continue;
+      throw TapeError(path, e.record(), e.message());
+    }
   }
 }
 

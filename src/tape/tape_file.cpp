@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -168,6 +169,13 @@ Tape read_tape(const std::filesystem::path& path) {
                         " unexpected bytes after the last component record");
   }
   return tape;
+}
+
+std::optional<int> first_record_named(const Tape& tape, double name) {
+  for (std::size_t i = 0; i < tape.components.size(); ++i)
+    if (std::llround(tape.components[i].name * 100.0) == std::llround(name * 100.0))
+      return static_cast<int>(i + 1);
+  return std::nullopt;
 }
 
 std::string encode_tape(const Tape& tape) {

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -53,6 +54,11 @@ Tape read_tape(const std::filesystem::path& path);
 // the final fsync/close (disk full surfaces here). Throws TapeError; on failure the
 // partial file is removed.
 void write_tape_file(const std::filesystem::path& path, const Tape& tape);
+
+// The 1-based record of the first component named `name`, or nullopt. Names compare as the
+// COMNAM the listing prints (F6.2: equal to two decimals), the rule by which segment 3 finds a
+// PRENAM on the tape (numeric/coupling.cpp), which takes this first one.
+std::optional<int> first_record_named(const Tape& tape, double name);
 
 // The bytes of a tape as write_tape_file writes them (for tests and tools).
 std::string encode_tape(const Tape& tape);

@@ -58,7 +58,7 @@ TEST(RunErrors, FailingJobLeavesEarlierTapesByteForByte) {
                            dir.path);
   ASSERT_EQ(good.status, 0) << good.err;
   auto before = snapshot(tapes);
-  ASSERT_EQ(before.size(), 2u);
+  ASSERT_EQ(before.size(), 3u);  // the two tapes and tapes.lock
 
   auto deck = dir.path / "bad-prenam.deck";
   write_text(deck, replace_once(tvs14_deck(), "PRENAM(1)=1.00,2.00,1.00,", "PRENAM(1)=1.00,3.00,1.00,"));

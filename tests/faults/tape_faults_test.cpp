@@ -56,7 +56,7 @@ class TapeFaults : public ::testing::Test {
         "run '" + writer_deck().string() + "' --tape-dir '" + tapes.string() + "' -o /dev/null",
         dir.path);
     ASSERT_EQ(r.status, 0) << r.err;
-    ASSERT_EQ(snapshot(tapes).size(), 2u);
+    ASSERT_EQ(snapshot(tapes).size(), 3u);  // the two tapes and tapes.lock
   }
 
   fs::path component_tape() const { return tapes / "component-data.tape"; }

@@ -7,6 +7,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <set>
+
 #include "tape_test_support.hpp"
 
 namespace dynalist::tape {
@@ -15,18 +17,25 @@ namespace {
 using namespace testing;
 namespace fs = std::filesystem;
 
-std::size_t entries(const fs::path& dir) {
-  std::size_t n = 0;
-  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++n;
-  return n;
+// The names in a directory.
+std::set<std::string> names(const fs::path& dir) {
+  std::set<std::string> out;
+  for (const auto& e : fs::directory_iterator(dir)) out.insert(e.path().filename().string());
+  return out;
 }
+
+const std::set<std::string> kBothTapes = {kComponentFileName, kEditedFileName, kLockFileName};
 
 TEST(TapeDirectory, NothingOnDiskMeansNoTapes) {
   ScratchDir scratch;
-  TapeDirectory tapes(scratch.path() / "tapes");
-  EXPECT_FALSE(tapes.component_file().has_value());
-  EXPECT_FALSE(tapes.edited_file().has_value());
-  EXPECT_FALSE(fs::exists(scratch.path() / "tapes"));  // reading creates nothing
+  {
+    TapeDirectory tapes(scratch.path() / "tapes");
+    EXPECT_FALSE(tapes.component_file().has_value());
+    EXPECT_FALSE(tapes.edited_file().has_value());
+    // The job holds the directory it looked into, created for its lock file...
+    EXPECT_EQ(names(scratch.path() / "tapes"), std::set<std::string>{kLockFileName});
+  }
+  EXPECT_FALSE(fs::exists(scratch.path() / "tapes"));  // ...and leaves nothing behind
 }
 
 TEST(TapeDirectory, StagedTapesAreVisibleAndCommittedUnderTheDocumentedNames) {
@@ -46,7 +55,7 @@ TEST(TapeDirectory, StagedTapesAreVisibleAndCommittedUnderTheDocumentedNames) {
   }
   EXPECT_EQ(file_bytes(dir / "component-data.tape"), encode_tape(comp));
   EXPECT_EQ(file_bytes(dir / "edited-component-data.tape"), encode_tape(edited));
-  EXPECT_EQ(entries(dir), 2u);  // no temporaries left
+  EXPECT_EQ(names(dir), kBothTapes);  // no temporaries left
 
   // A later job sees the earlier job's tapes.
   TapeDirectory later(dir);
@@ -63,7 +72,7 @@ TEST(TapeDirectory, AppendingStagesAgainAndKeepsOneTemporary) {
   more.components.push_back(random_tape(24, Kind::component_data, 1).components[0]);
   tapes.stage_component_file(more);
   EXPECT_EQ(tapes.component_file()->components.size(), 2u);
-  EXPECT_EQ(entries(scratch.path()), 1u);
+  EXPECT_EQ(names(scratch.path()).size(), 2u);  // one temporary and the lock file
   tapes.commit();
   EXPECT_EQ(read_tape(scratch.path() / kComponentFileName).components.size(), 2u);
 }
@@ -87,7 +96,7 @@ TEST(TapeDirectory, FailedJobLeavesExistingTapesByteIdentical) {
   }
   EXPECT_EQ(file_bytes(scratch.path() / kComponentFileName), comp_before);
   EXPECT_EQ(file_bytes(scratch.path() / kEditedFileName), edited_before);
-  EXPECT_EQ(entries(scratch.path()), 2u);
+  EXPECT_EQ(names(scratch.path()), kBothTapes);
 }
 
 TEST(TapeDirectory, FailedJobRemovesTheDirectoryItCreated) {
@@ -120,6 +129,28 @@ TEST(TapeDirectory, DamagedTapeOnDiskIsReportedWhenRead) {
   write_bytes(scratch.path() / kComponentFileName, bytes.substr(0, bytes.size() - 5));
   TapeDirectory tapes(scratch.path());
   EXPECT_THROW(tapes.component_file(), TapeError);
+}
+
+// A tape directory as every version before the lock wrote it: the two tapes alone (the golden
+// ones of tests/tape/golden/). A job reads them, appends, and commits; the tape it did not
+// replace stays byte for byte.
+TEST(TapeDirectory, ADirectoryWrittenBeforeTheLockStillWorks) {
+  ScratchDir scratch;
+  const fs::path golden = fs::path(DYNALIST_SOURCE_DIR) / "tests" / "tape" / "golden";
+  for (const char* name : {kComponentFileName, kEditedFileName})
+    fs::copy_file(golden / name, scratch.path() / name);
+  {
+    TapeDirectory tapes(scratch.path());
+    Tape t = *tapes.component_file();
+    EXPECT_EQ(encode_tape(t), file_bytes(golden / kComponentFileName));
+    EXPECT_EQ(encode_tape(*tapes.edited_file()), file_bytes(golden / kEditedFileName));
+    t.components.push_back(random_tape(42, Kind::component_data, 1).components[0]);
+    tapes.stage_component_file(t);
+    tapes.commit();
+  }
+  EXPECT_EQ(read_tape(scratch.path() / kComponentFileName).components.size(), 3u);
+  EXPECT_EQ(file_bytes(scratch.path() / kEditedFileName), file_bytes(golden / kEditedFileName));
+  EXPECT_EQ(names(scratch.path()), kBothTapes);
 }
 
 // Root ignores permissions, so the unwritable directory is one whose parent is a file.
@@ -181,7 +212,8 @@ TEST(TapeDirectory, DiskFullIsATapeErrorAndLeavesNoTemporary) {
   EXPECT_EQ(WEXITSTATUS(status), 0)
       << "10 setrlimit failed, 11 no error, 12 wrong message, 13 other";
   EXPECT_EQ(file_bytes(scratch.path() / kComponentFileName), before);
-  EXPECT_EQ(entries(scratch.path()), 1u);  // the partial temporary was removed
+  EXPECT_EQ(names(scratch.path()), (std::set<std::string>{kComponentFileName, kLockFileName}))
+      << "the partial temporary was left";
 }
 
 }  // namespace
