@@ -39,14 +39,16 @@ std::string in_use(const fs::path& dir, long pid) {
 // Whether `path` still names the file open as fd: a job that created the directory and
 // failed removes the lock file (while holding it), and whoever waited on it must start over.
 bool still_named(int fd, const fs::path& path) {
-  struct stat open_file {
-  }, named{};
+  struct stat open_file;
+  struct stat named;
   return ::fstat(fd, &open_file) == 0 && ::stat(path.c_str(), &named) == 0 &&
          open_file.st_dev == named.st_dev && open_file.st_ino == named.st_ino;
 }
 
 [[noreturn]] void fail(const fs::path& path, const std::string& what, int err) {
-  throw TapeError(path, 0, what + ": " + std::strerror(err) + " (docs/tape.md, \"Limits\")");
+  throw TapeError(
+      path, 0,
+      what + " " + path.string() + ": " + std::strerror(err) + " (docs/tape.md, \"Limits\")");
 }
 
 }  // namespace
@@ -79,7 +81,7 @@ TapeLock TapeLock::acquire(const fs::path& dir, const LockOptions& options) {
       const int err = errno;
       if (err != EACCES && err != EAGAIN) {
         ::close(fd);
-        fail(lock.path_, "cannot lock the tape directory", err);
+        fail(lock.path_, "cannot lock", err);
       }
       const long pid = holder(fd);
       if (pid < 0) {  // released between the two calls: try again
@@ -98,7 +100,7 @@ TapeLock TapeLock::acquire(const fs::path& dir, const LockOptions& options) {
       if (rc != 0) {
         const int wait_err = errno;
         ::close(fd);
-        fail(lock.path_, "cannot lock the tape directory", wait_err);
+        fail(lock.path_, "cannot lock", wait_err);
       }
     }
     if (!still_named(fd, lock.path_)) {
