@@ -124,41 +124,41 @@ TEST(ConcurrentJobs, EightAppendersStartedTogetherAllLand) {
   EXPECT_EQ(std::set<std::string>(landed.begin(), landed.end()), expected);
 }
 
-std::string train_deck(const fs::path& dir, int cars) {
-  const fs::path deck = dir / "train.deck";
-  const std::string cmd = "python3 '" + (source_dir() / "tools" / "make-train-deck").string() +
-                          "' " + std::to_string(cars) + " -o '" + deck.string() + "'";
-  EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
-  return deck.string();
-}
+// A 30-car train (about ten seconds of a job) that holds the tape directory when the test
+// begins: started, then waited for on the lock itself.
+class WhileATrainHoldsTheDirectory : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    fs::create_directories(tapes);
+    const fs::path deck = scratch.path() / "train.deck";
+    const std::string cmd = "python3 '" + (source_dir() / "tools" / "make-train-deck").string() +
+                            "' 30 -o '" + deck.string() + "'";
+    ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+    train = std::make_unique<Job>(std::vector<std::string>{"run", deck.string(), "--tape-dir",
+                                                           tapes.string(), "-o", "/dev/null"});
+    ASSERT_TRUE(wait_until_locked_by(tapes, train->pid())) << train->err();
+  }
 
-TEST(ConcurrentJobs, AJobStartedWhileALongOneHoldsTheDirectoryWaitsAndLandsAfterIt) {
   ScratchDir scratch;
   const fs::path tapes = scratch.path() / "tapes";
-  fs::create_directories(tapes);
-  Job train(
-      {"run", train_deck(scratch.path(), 30), "--tape-dir", tapes.string(), "-o", "/dev/null"});
-  ASSERT_TRUE(wait_until_locked_by(tapes, train.pid())) << train.err();
+  std::unique_ptr<Job> train;
+};
+
+TEST_F(WhileATrainHoldsTheDirectory, ASecondJobWaitsAndLandsAfterIt) {
   Job second(run_args(write_deck(scratch.path(), "9.deck", rigid_mass_deck("9.00", 1)), tapes,
                       {"-o", "/dev/null"}));
-  ASSERT_TRUE(second.wait_for("dynalist run: waiting for " + in_use(tapes, train.pid())))
+  ASSERT_TRUE(second.wait_for("dynalist run: waiting for " + in_use(tapes, train->pid())))
       << second.err();
-  EXPECT_EQ(train.exit_status(), 0) << train.err();
+  EXPECT_EQ(train->exit_status(), 0) << train->err();
   EXPECT_EQ(second.exit_status(), 0) << second.err();
   EXPECT_EQ(count(second.err(), "waiting for tape directory"), 1u) << second.err();
   // The train's truck, body and coupler (it began a new tape), then the second job's mass.
   EXPECT_EQ(component_names(tapes), (std::vector<std::string>{"1.00", "2.00", "3.00", "9.00"}));
 }
 
-TEST(ConcurrentJobs, AJobKilledMidRunHoldsNothingUp) {
-  ScratchDir scratch;
-  const fs::path tapes = scratch.path() / "tapes";
-  fs::create_directories(tapes);
-  Job train(
-      {"run", train_deck(scratch.path(), 30), "--tape-dir", tapes.string(), "-o", "/dev/null"});
-  ASSERT_TRUE(wait_until_locked_by(tapes, train.pid())) << train.err();
-  ::kill(train.pid(), SIGKILL);
-  const int status = train.wait();
+TEST_F(WhileATrainHoldsTheDirectory, KilledByTheSigkillItHoldsNothingUp) {
+  ::kill(train->pid(), SIGKILL);
+  const int status = train->wait();
   ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) << "the train ended first";
   // --no-wait: the next job gets the directory at once or fails.
   Job next(run_args(write_deck(scratch.path(), "9.deck", rigid_mass_deck("9.00", 0)), tapes,
@@ -166,11 +166,7 @@ TEST(ConcurrentJobs, AJobKilledMidRunHoldsNothingUp) {
   EXPECT_EQ(next.exit_status(), 0) << next.err();
   EXPECT_EQ(component_names(tapes), std::vector<std::string>{"9.00"});
   // The killed job's temporary tape is gone, cleared by the next job.
-  EXPECT_EQ(std::set<std::string>({kComponentFileName, kLockFileName}), [&] {
-    std::set<std::string> s;
-    for (const auto& e : fs::directory_iterator(tapes)) s.insert(e.path().filename().string());
-    return s;
-  }());
+  EXPECT_EQ(file_names(tapes), (std::set<std::string>{kComponentFileName, kLockFileName}));
 }
 
 TEST(ConcurrentJobs, NoWaitRefusesWithExitStatusTwo) {

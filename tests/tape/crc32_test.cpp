@@ -11,6 +11,7 @@ namespace dynalist::tape {
 namespace {
 
 using testing::file_bytes;
+using testing::golden_dir;
 
 std::uint64_t u64_at(const std::string& bytes, std::size_t at) {
   std::uint64_t v = 0;
@@ -34,10 +35,9 @@ TEST(Crc32, OtherPublishedValues) {
 
 // Each record of a golden tape: u64 length, payload, u32 CRC, u64 length again.
 TEST(Crc32, EqualsEveryCrcStoredOnTheGoldenTapes) {
-  const auto golden = std::filesystem::path(DYNALIST_SOURCE_DIR) / "tests" / "tape" / "golden";
   int records = 0;
   for (const char* name : {"component-data.tape", "edited-component-data.tape"}) {
-    const std::string bytes = file_bytes(golden / name);
+    const std::string bytes = file_bytes(golden_dir() / name);
     ASSERT_FALSE(bytes.empty()) << name;
     for (std::size_t at = 0; at < bytes.size(); ++records) {
       const std::size_t length = static_cast<std::size_t>(u64_at(bytes, at));

@@ -13,10 +13,6 @@ namespace {
 using namespace testing;
 namespace fs = std::filesystem;
 
-fs::path golden_dir() {
-  return fs::path(DYNALIST_SOURCE_DIR) / "tests" / "tape" / "golden";
-}
-
 deck::Matrix matrix(int rows, int cols, std::vector<double> column_major) {
   deck::Matrix m(rows, cols);
   m.data = std::move(column_major);

@@ -9,8 +9,6 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <set>
-
 #include "job_process.hpp"
 #include "tape/dump.hpp"
 #include "tape/tape_directory.hpp"
@@ -23,28 +21,11 @@ using namespace testing;
 namespace fs = std::filesystem;
 using detail::CommitPoint;
 
-std::set<std::string> names(const fs::path& dir) {
-  std::set<std::string> out;
-  for (const auto& e : fs::directory_iterator(dir)) out.insert(e.path().filename().string());
-  return out;
-}
-
+// For the failure messages, in the order of detail::kCommitPoints.
 const char* point_name(CommitPoint p) {
-  switch (p) {
-    case CommitPoint::begin:
-      return "begin";
-    case CommitPoint::record_written:
-      return "record_written";
-    case CommitPoint::record_in_place:
-      return "record_in_place";
-    case CommitPoint::between_renames:
-      return "between_renames";
-    case CommitPoint::renamed:
-      return "renamed";
-    case CommitPoint::finished:
-      return "finished";
-  }
-  return "?";
+  static const char* const names[] = {"begin",           "record_written", "record_in_place",
+                                      "between_renames", "renamed",        "finished"};
+  return names[static_cast<int>(p)];
 }
 
 CommitPoint g_crash_at = CommitPoint::begin;
@@ -100,7 +81,7 @@ class PairCommit : public ::testing::Test {
       EXPECT_EQ(encode_tape(*later.component_file()), encode_tape(component));
       EXPECT_EQ(encode_tape(*later.edited_file()), encode_tape(edited));
     }
-    EXPECT_EQ(names(dir),
+    EXPECT_EQ(file_names(dir),
               (std::set<std::string>{kComponentFileName, kEditedFileName, kLockFileName}));
   }
 

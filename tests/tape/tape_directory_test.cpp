@@ -7,8 +7,6 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <set>
-
 #include "tape_test_support.hpp"
 
 namespace dynalist::tape {
@@ -16,13 +14,6 @@ namespace {
 
 using namespace testing;
 namespace fs = std::filesystem;
-
-// The names in a directory.
-std::set<std::string> names(const fs::path& dir) {
-  std::set<std::string> out;
-  for (const auto& e : fs::directory_iterator(dir)) out.insert(e.path().filename().string());
-  return out;
-}
 
 const std::set<std::string> kBothTapes = {kComponentFileName, kEditedFileName, kLockFileName};
 
@@ -33,7 +24,7 @@ TEST(TapeDirectory, NothingOnDiskMeansNoTapes) {
     EXPECT_FALSE(tapes.component_file().has_value());
     EXPECT_FALSE(tapes.edited_file().has_value());
     // The job holds the directory it looked into, created for its lock file...
-    EXPECT_EQ(names(scratch.path() / "tapes"), std::set<std::string>{kLockFileName});
+    EXPECT_EQ(file_names(scratch.path() / "tapes"), std::set<std::string>{kLockFileName});
   }
   EXPECT_FALSE(fs::exists(scratch.path() / "tapes"));  // ...and leaves nothing behind
 }
@@ -55,7 +46,7 @@ TEST(TapeDirectory, StagedTapesAreVisibleAndCommittedUnderTheDocumentedNames) {
   }
   EXPECT_EQ(file_bytes(dir / "component-data.tape"), encode_tape(comp));
   EXPECT_EQ(file_bytes(dir / "edited-component-data.tape"), encode_tape(edited));
-  EXPECT_EQ(names(dir), kBothTapes);  // no temporaries left
+  EXPECT_EQ(file_names(dir), kBothTapes);  // no temporaries left
 
   // A later job sees the earlier job's tapes.
   TapeDirectory later(dir);
@@ -72,7 +63,7 @@ TEST(TapeDirectory, AppendingStagesAgainAndKeepsOneTemporary) {
   more.components.push_back(random_tape(24, Kind::component_data, 1).components[0]);
   tapes.stage_component_file(more);
   EXPECT_EQ(tapes.component_file()->components.size(), 2u);
-  EXPECT_EQ(names(scratch.path()).size(), 2u);  // one temporary and the lock file
+  EXPECT_EQ(file_names(scratch.path()).size(), 2u);  // one temporary and the lock file
   tapes.commit();
   EXPECT_EQ(read_tape(scratch.path() / kComponentFileName).components.size(), 2u);
 }
@@ -96,7 +87,7 @@ TEST(TapeDirectory, FailedJobLeavesExistingTapesByteIdentical) {
   }
   EXPECT_EQ(file_bytes(scratch.path() / kComponentFileName), comp_before);
   EXPECT_EQ(file_bytes(scratch.path() / kEditedFileName), edited_before);
-  EXPECT_EQ(names(scratch.path()), kBothTapes);
+  EXPECT_EQ(file_names(scratch.path()), kBothTapes);
 }
 
 TEST(TapeDirectory, FailedJobRemovesTheDirectoryItCreated) {
@@ -136,7 +127,7 @@ TEST(TapeDirectory, DamagedTapeOnDiskIsReportedWhenRead) {
 // replace stays byte for byte.
 TEST(TapeDirectory, ADirectoryWrittenBeforeTheLockStillWorks) {
   ScratchDir scratch;
-  const fs::path golden = fs::path(DYNALIST_SOURCE_DIR) / "tests" / "tape" / "golden";
+  const fs::path golden = golden_dir();
   for (const char* name : {kComponentFileName, kEditedFileName})
     fs::copy_file(golden / name, scratch.path() / name);
   {
@@ -150,7 +141,7 @@ TEST(TapeDirectory, ADirectoryWrittenBeforeTheLockStillWorks) {
   }
   EXPECT_EQ(read_tape(scratch.path() / kComponentFileName).components.size(), 3u);
   EXPECT_EQ(file_bytes(scratch.path() / kEditedFileName), file_bytes(golden / kEditedFileName));
-  EXPECT_EQ(names(scratch.path()), kBothTapes);
+  EXPECT_EQ(file_names(scratch.path()), kBothTapes);
 }
 
 // Root ignores permissions, so the unwritable directory is one whose parent is a file.
@@ -212,7 +203,7 @@ TEST(TapeDirectory, DiskFullIsATapeErrorAndLeavesNoTemporary) {
   EXPECT_EQ(WEXITSTATUS(status), 0)
       << "10 setrlimit failed, 11 no error, 12 wrong message, 13 other";
   EXPECT_EQ(file_bytes(scratch.path() / kComponentFileName), before);
-  EXPECT_EQ(names(scratch.path()), (std::set<std::string>{kComponentFileName, kLockFileName}))
+  EXPECT_EQ(file_names(scratch.path()), (std::set<std::string>{kComponentFileName, kLockFileName}))
       << "the partial temporary was left";
 }
 

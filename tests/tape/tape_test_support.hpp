@@ -1,4 +1,5 @@
-// Shared helpers of the tape tests: random components, a scratch directory, file bytes.
+// Shared helpers of the tape tests: random components, a scratch directory, file bytes and
+// names, the golden tapes.
 #pragma once
 
 #include <unistd.h>
@@ -8,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <set>
 #include <sstream>
 #include <string>
 
@@ -71,6 +73,19 @@ inline std::string file_bytes(const std::filesystem::path& p) {
 inline void write_bytes(const std::filesystem::path& p, const std::string& bytes) {
   std::ofstream out(p, std::ios::binary | std::ios::trunc);
   out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+}
+
+// The names in a directory (what a job left there).
+inline std::set<std::string> file_names(const std::filesystem::path& dir) {
+  std::set<std::string> out;
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    out.insert(e.path().filename().string());
+  return out;
+}
+
+// The golden tape directory, written from docs/tape.md by make-golden-tapes.py.
+inline std::filesystem::path golden_dir() {
+  return std::filesystem::path(DYNALIST_SOURCE_DIR) / "tests" / "tape" / "golden";
 }
 
 // A fresh directory under the system's temporary directory, removed afterwards.
