@@ -125,7 +125,7 @@ SystemEigensolution<S> solve_without_massless_velocities(
   return out;
 }
 
-bool may_have_massless_directions(const Coupling& cp) {
+bool may_have_massless_directions(const Coupling& cp, const std::vector<MatrixXd>& nonfree_maps) {
   // The system's mass in its independent coordinates is singular exactly when its Schur
   // complement on the non-free ones is, S = sum_k E_k^T (Mo_k / M_ff,k) E_k, for free masses
   // M_ff,k that are not singular themselves (where one is, segment 1 found massless free
@@ -135,7 +135,8 @@ bool may_have_massless_directions(const Coupling& cp) {
   MatrixXd s = MatrixXd::Zero(ni, ni);
   const ComponentData* last = nullptr;
   MatrixXd schur;
-  for (const Instance& inst : cp.instances) {
+  for (std::size_t k = 0; k < cp.instances.size(); ++k) {
+    const Instance& inst = cp.instances[k];
     if (inst.data != last) {
       last = inst.data;
       const auto phi = view(inst.data->phi);
@@ -149,7 +150,7 @@ bool may_have_massless_directions(const Coupling& cp) {
                  Eigen::PartialPivLU<MatrixXd>(mff).solve(mo.bottomLeftCorner(nf, nn));
       }
     }
-    const MatrixXd e = cp.nonfree_map(inst);
+    const MatrixXd& e = nonfree_maps[k];
     s += e.transpose() * schur * e;
   }
   return ni > 0 && mass_rank(s).singular();

@@ -27,6 +27,8 @@ SystemEigensolution<S> solve_without_massless_velocities(
 // only then can the synthesized pencil have massless directions. Where this misses one (a
 // truncated basis that happens to contain one), the 0/0 roots it gives are caught
 // (GeneralizedEigenResult::indeterminate_count) and the pencil solved the careful way.
-bool may_have_massless_directions(const Coupling& cp);
+// `nonfree_maps` are the instances' E_k (Assembled::nonfree_map): the coupling's elimination
+// is released once the pencil is assembled.
+bool may_have_massless_directions(const Coupling& cp, const std::vector<MatrixXd>& nonfree_maps);
 
 }  // namespace dynalist::numeric

@@ -108,7 +108,7 @@ void solve_and_fill(const Coupling& cp, Assembled<S>& sys, const SynthesisOption
   const bool reassemble = n >= kReassembleFrom;
   if (!reassemble) a_s = sys.a, b_s = sys.b;
   const VectorXd scale = equilibrate(sys.a, sys.b);
-  const bool massless_possible = may_have_massless_directions(cp);
+  const bool massless_possible = may_have_massless_directions(cp, sys.nonfree_map);
   SystemEigensolution<S> solution;
   if (!massless_possible) solution = solve_directly<S, Solver>(sys);
   if (solution.indeterminate < 0) {

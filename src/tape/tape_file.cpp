@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -174,6 +175,13 @@ std::uint32_t format_version_for(const Tape& tape) {
   for (const auto& c : tape.components)
     if (c.static_vectors.cols > 0) return 2;
   return 1;
+}
+
+std::optional<int> first_record_named(const Tape& tape, double name) {
+  for (std::size_t i = 0; i < tape.components.size(); ++i)
+    if (std::llround(tape.components[i].name * 100.0) == std::llround(name * 100.0))
+      return static_cast<int>(i + 1);
+  return std::nullopt;
 }
 
 std::string encode_tape(const Tape& tape) {
