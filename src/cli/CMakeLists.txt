@@ -2,9 +2,4 @@ dynalist_module(cli dynalist_tape dynalist_listing dynalist_json dynalist_hunt C
 add_executable(dynalist main/main.cpp)
 target_link_libraries(dynalist PRIVATE dynalist_cli dynalist_warnings)
 set_target_properties(dynalist PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
-if(DYNALIST_STATIC_EXE)  # see dynalist_lapack in cmake/Dependencies.cmake
-  set_target_properties(dynalist PROPERTIES DYNALIST_STATIC_LINK ON)
-  target_link_options(dynalist PRIVATE -static -Wl,--gc-sections)
-endif()
 target_compile_definitions(dynalist_cli PRIVATE DYNALIST_VERSION_STRING="${PROJECT_VERSION}")
-target_compile_definitions(dynalist PRIVATE DYNALIST_VERSION_STRING="${PROJECT_VERSION}")
