@@ -1,4 +1,6 @@
 cmake_minimum_required(VERSION 3.25)
+# The one version: --version, the listing's banner, the man page and the package all take it
+# from here (tests/install/version_test.py).
 project(dynalist VERSION 0.1.0 LANGUAGES CXX)
 
 # The 1974 DYNALIST program on a modern machine: card reader, NAMELIST grammar,
@@ -14,22 +16,12 @@ option(DYNALIST_SANITIZE "Build with ASan + UBSan" OFF)
 option(DYNALIST_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 option(DYNALIST_BENCHMARKS "Build Google Benchmark targets" ON)
 option(DYNALIST_TESTS "Build the test suite" ON)
-# The sanitizers' runtimes cannot be linked into a static executable.
-if(DYNALIST_SANITIZE OR DYNALIST_FUZZ)
-  set(_static_default OFF)
-else()
-  set(_static_default ON)
-endif()
-option(DYNALIST_STATIC_EXE "Link the dynalist executable statically (libc, libstdc++, OpenBLAS)"
-       ${_static_default})
-if(DYNALIST_STATIC_EXE AND (DYNALIST_SANITIZE OR DYNALIST_FUZZ))
-  message(FATAL_ERROR "DYNALIST_STATIC_EXE cannot be combined with the sanitizer or fuzzing builds")
-endif()
 
 include(cmake/Warnings.cmake)
 include(cmake/Dependencies.cmake)
 
 add_subdirectory(src)
+include(cmake/Install.cmake)
 if(DYNALIST_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -11,8 +11,7 @@ function(dynalist_test_dir dir)
   target_link_libraries(test_${dir} PRIVATE ${ARGN} GTest::gtest_main dynalist_warnings)
   target_compile_definitions(test_${dir} PRIVATE
     DYNALIST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    DYNALIST_BINARY="$<TARGET_FILE:dynalist>"
-    DYNALIST_STATIC_EXE=$<BOOL:${DYNALIST_STATIC_EXE}>)
+    DYNALIST_BINARY="$<TARGET_FILE:dynalist>")
   gtest_discover_tests(test_${dir} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 endfunction()
 
@@ -27,6 +26,12 @@ dynalist_test_dir(json dynalist_json)
 dynalist_test_dir(hunt dynalist_hunt)
 dynalist_test_dir(cli dynalist_cli)
 dynalist_test_dir(faults dynalist_cli nlohmann_json::nlohmann_json)
+
+if(NOT DYNALIST_PYTHON)
+  message(FATAL_ERROR "The test suite needs python3 (Debian's /usr/bin/python3 with "
+                      "python3-jsonschema): tools/setup installs them")
+endif()
+add_subdirectory(install)
 
 if(DYNALIST_BENCHMARKS AND benchmark_FOUND)
   add_subdirectory(bench)
