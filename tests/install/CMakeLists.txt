@@ -1,7 +1,7 @@
 # The program as a user installs and uses it: cmake --install, the .deb, the man page and the
 # bash completion, the one version, the JSON schemas. Python tests (unittest) run by Debian's
 # /usr/bin/python3, which has python3-jsonschema (tools/setup installs both).
-set(_tests install deb manual version)
+set(_tests install deb manual version schema)
 foreach(_name ${_tests})
   add_test(NAME install.${_name}
            COMMAND ${DYNALIST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/${_name}_test.py)
