@@ -10,8 +10,11 @@
 //   BM_TrainBareGgev/N         the bare LAPACK call (dggev, right vectors) on the very final
 //                              matrices segment 3 assembled: the floor segment 3 is held to
 //   BM_TrainPeakMemory/N       the built `dynalist run` as a child process: its peak RSS
-//                              (VmHWM at its exit stop, see run_traced) against the bytes of
-//                              the dense synthesized pencil, 2 n^2 * 8 (real form)
+//                              (VmHWM at its exit stop, see run_traced) above the baseline of
+//                              the same executable's `dynalist --version` (the loader, the
+//                              shared libraries' pages, the program's start), against the
+//                              bytes of the dense synthesized pencil, D = 2 n^2 * 8 (real
+//                              form); the goal: peak - baseline <= 3 D
 //
 // Real (wall) time is the primary measure; CPU time is the whole process's (every OpenBLAS
 // thread), the better measure of work when other jobs load the 2 cores. BM_TrainJob leaves
@@ -156,8 +159,11 @@ ChildRun run_traced(std::vector<char*>& argv) {
   const pid_t pid = ::fork();
   if (pid < 0) return run;
   if (pid == 0) {
-    const int quiet = ::open("/dev/null", O_WRONLY);  // the job's notes would garble the table
-    if (quiet >= 0) ::dup2(quiet, 2);
+    const int quiet = ::open("/dev/null", O_WRONLY);  // its output would garble the table
+    if (quiet >= 0) {
+      ::dup2(quiet, 1);
+      ::dup2(quiet, 2);
+    }
     if (::ptrace(PTRACE_TRACEME, 0, nullptr, nullptr) == 0) ::raise(SIGSTOP);
     ::execve(argv[0], argv.data(), environ);
     ::_exit(127);
@@ -186,6 +192,23 @@ ChildRun run_traced(std::vector<char*>& argv) {
   return run;
 }
 
+// The process's own baseline: `dynalist --version` of the same executable, which maps and
+// starts what a job does (the loader, libstdc++, LAPACK and BLAS, the program) and allocates
+// nothing of a job. Measured once per executable: the smallest of three runs, in KiB.
+long baseline_kb(const fs::path& binary) {
+  static std::map<fs::path, long> measured;
+  if (auto it = measured.find(binary); it != measured.end()) return it->second;
+  std::vector<std::string> args = {binary.string(), "--version"};
+  std::vector<char*> argv = {args[0].data(), args[1].data(), nullptr};
+  long best = -1;
+  for (int i = 0; i < 3; ++i) {
+    const ChildRun run = run_traced(argv);
+    const long kb = run.hwm_kb >= 0 ? run.hwm_kb : run.maxrss_kb;
+    if (run.ok && (best < 0 || kb < best)) best = kb;
+  }
+  return measured[binary] = best;
+}
+
 // Registered first so that it runs first, while this process is still small (it bounds
 // wait4's figure from below; spawner_rss_MB records it).
 void BM_TrainPeakMemory(benchmark::State& state) {
@@ -195,6 +218,11 @@ void BM_TrainPeakMemory(benchmark::State& state) {
   const std::string deck = train_deck(cars, keep).string();
   if (!fs::exists(binary)) {
     state.SkipWithError(("no dynalist binary at " + binary.string()).c_str());
+    return;
+  }
+  const long base_kb = baseline_kb(binary);
+  if (base_kb < 0) {
+    state.SkipWithError("dynalist --version failed");
     return;
   }
   const std::string tapes = (scratch() / ("rss-tapes" + std::to_string(cars))).string();
@@ -225,9 +253,13 @@ void BM_TrainPeakMemory(benchmark::State& state) {
   state.counters["traced"] = traced ? 1 : 0;
   const double n = system_size(cars, keep);
   const double dense_bytes = 2.0 * n * n * 8.0;
+  const double above_bytes = static_cast<double>(peak_kb - base_kb) * 1024.0;
   state.counters["peak_rss_MB"] = static_cast<double>(peak_kb) * 1024.0 / 1e6;
+  state.counters["baseline_MB"] = static_cast<double>(base_kb) * 1024.0 / 1e6;
+  state.counters["above_baseline_MB"] = above_bytes / 1e6;
   state.counters["child_cpu_s"] = child_cpu;
   state.counters["dense_MB"] = dense_bytes / 1e6;
+  state.counters["above_over_dense"] = above_bytes / dense_bytes;  // the goal: <= 3
   state.counters["rss_over_dense"] = static_cast<double>(peak_kb) * 1024.0 / dense_bytes;
   label(state, cars, keep);
 }
