@@ -7,7 +7,8 @@ foreach(_name ${_tests})
            COMMAND ${DYNALIST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/${_name}_test.py)
   set_tests_properties(install.${_name} PROPERTIES
     ENVIRONMENT "DYNALIST_BINARY=$<TARGET_FILE:dynalist>;DYNALIST_SOURCE_DIR=${PROJECT_SOURCE_DIR};\
-DYNALIST_BUILD_DIR=${CMAKE_BINARY_DIR};DYNALIST_VERSION=${PROJECT_VERSION};PYTHONDONTWRITEBYTECODE=1")
+DYNALIST_BUILD_DIR=${CMAKE_BINARY_DIR};DYNALIST_VERSION=${PROJECT_VERSION};\
+DYNALIST_SANITIZED=$<BOOL:${DYNALIST_SANITIZE}>;PYTHONDONTWRITEBYTECODE=1")
 endforeach()
 # Both run the build's install script, which writes install_manifest.txt into the build dir.
 set_tests_properties(install.install install.deb PROPERTIES RESOURCE_LOCK install_script)

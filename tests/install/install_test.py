@@ -2,9 +2,10 @@
 installed decks from another directory with nothing from the checkout."""
 
 import os
+import subprocess
 import unittest
 
-from support import BINARY, BUILD, SOURCE, listing, run, scratch, tool
+from support import BINARY, BUILD, SANITIZED, SOURCE, listing, run, scratch, tool
 
 
 class InstalledProgram(unittest.TestCase):
@@ -67,6 +68,28 @@ class InstalledProgram(unittest.TestCase):
         for written in ["hunt.json", "hunt.gp", "hunt.dat"]:
             self.assertTrue((self.elsewhere / written).is_file(), written)
 
+    def test_runs_with_the_checkout_hidden(self):
+        # A mount namespace with an empty tmpfs over the source and the build trees: any file
+        # the program wanted from the checkout is not there.
+        trees = {str(SOURCE.resolve()), str(BUILD.resolve())}
+        trees = sorted(t for t in trees if not any(t.startswith(o + "/") for o in trees))
+        if any(str(self.prefix.resolve()).startswith(t + "/") for t in trees):
+            self.skipTest("the scratch directory is inside the checkout")
+        probe = subprocess.run(["unshare", "-r", "-m", "true"], capture_output=True, check=False)
+        if probe.returncode != 0:
+            self.skipTest("unshare -r -m is not allowed here: " + probe.stderr.decode().strip())
+        hide = " && ".join(f"mount -t tmpfs none '{t}'" for t in trees)
+        script = (f"{hide} && test -z \"$(ls -A '{SOURCE.resolve()}')\" && exec '{self.program}' "
+                  f"run --reproducible '{self.share}/dynalist/legacy/tvs14.deck' "
+                  f"--tape-dir hidden-tapes")
+        got = subprocess.run(["unshare", "-r", "-m", "sh", "-c", script], cwd=self.elsewhere,
+                             capture_output=True, text=True, check=False)
+        self.assertEqual(got.returncode, 0, got.stderr)
+        built = listing(BINARY, self.share / "dynalist/legacy/tvs14.deck",
+                        self.tmp.path / "built-tapes-2", self.elsewhere)
+        self.assertEqual(got.stdout, built.stdout)
+
+    @unittest.skipIf(SANITIZED, "the sanitizers keep source file names for their reports")
     def test_the_program_names_no_path_of_the_checkout(self):
         # Its constant strings are where a path into the source or build tree would be.
         rodata = self.tmp.path / "rodata"

@@ -3,7 +3,6 @@ executable, scratch directories. Run by Debian's /usr/bin/python3 (ctest, tests/
 CMakeLists.txt), standard library only except python3-jsonschema in schema_test.py."""
 
 import os
-import shutil
 import subprocess
 import tempfile
 from pathlib import Path
@@ -12,6 +11,7 @@ BINARY = Path(os.environ["DYNALIST_BINARY"])  # the build's dynalist
 SOURCE = Path(os.environ["DYNALIST_SOURCE_DIR"])
 BUILD = Path(os.environ["DYNALIST_BUILD_DIR"])
 VERSION = os.environ["DYNALIST_VERSION"]  # project(VERSION) of CMakeLists.txt
+SANITIZED = os.environ.get("DYNALIST_SANITIZED") == "1"  # an ASan + UBSan build
 MAN_PAGE = BUILD / "dynalist.1"
 COMPLETION = BUILD / "dynalist.bash-completion"
 
@@ -43,6 +43,3 @@ def listing(binary, deck, tapes, cwd):
     """The reproducible listing of DECK by BINARY run in CWD (exit status 0 asserted by caller)."""
     return run(["run", "--reproducible", deck, "--tape-dir", tapes], binary=binary, cwd=cwd)
 
-
-def remove(path):
-    shutil.rmtree(path, ignore_errors=True)
