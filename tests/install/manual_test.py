@@ -19,9 +19,15 @@ def help_screen(path):
 
 
 def section(text, title):
-    """The entry lines of a help section ("Options:", ...) up to the blank line after it."""
-    m = re.search(rf"^{title}:\n((?:.+\n)*)", text, re.M)
-    return m.group(1).splitlines() if m else []
+    """The entry lines of a help section up to the blank line after it: "Positionals:",
+    "Subcommands:", or for "Options" the options of "Options:" and of every option group."""
+    body = re.split(r"^Usage: .*\n", text, maxsplit=1, flags=re.M)[-1]
+    lines = []
+    for m in re.finditer(r"^(\S.*):\n((?:.+\n)*)", body, re.M):
+        if m.group(1) == title or (title == "Options" and
+                                   m.group(1) not in ("Positionals", "Subcommands")):
+            lines += m.group(2).splitlines()
+    return lines
 
 
 def entries(text, title):
