@@ -2,6 +2,7 @@
 // carries the card image (the printed form shows the card and a caret under the column).
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "card/card.hpp"
@@ -24,6 +25,11 @@ class Reporter {
   void note(diag::SourceRef where, std::string message) {
     report(diag::Severity::note, std::move(where), std::move(message));
   }
+  // An error with a hint ("did you mean NTYPE?") and the repair it proposes, if any.
+  void error(diag::SourceRef where, std::string message, std::string hint,
+             std::optional<diag::FixIt> fixit);
+  // The index in the sink of the diagnostic reported last (for a later set_hint).
+  std::size_t last_index() const { return sink_.size() - 1; }
 
   diag::Sink& sink() { return sink_; }
   const CardDeck* deck() const { return deck_; }
