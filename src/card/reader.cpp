@@ -2,6 +2,9 @@
 // case rules; separators recognised on the raw text); then the cards are classified
 // (control cards, the DYNALIST record, what follows) and the character set is applied
 // to the whole deck at once, so the two sets are never mixed.
+// What modern files add around the cards is taken off first, each with a note: a UTF-8
+// byte-order mark before the first card, a DOS end-of-file byte (0x1A) after the last one,
+// and blanks past column 80 (no holes: the card is read; anything else there is an error).
 #include "card/reader.hpp"
 
 #include <cstdio>
@@ -64,6 +67,9 @@ class Reader {
   diag::SourceRef at(int card, int column = 0) const { return {deck_.file, card, column, {}}; }
 
   void split_into_cards(std::string_view bytes) {
+    const bool bom = bytes.substr(0, kUtf8Bom.size()) == kUtf8Bom;
+    if (bom) bytes.remove_prefix(kUtf8Bom.size());
+    const bool dos_eof = strip_dos_end_of_file(bytes);
     int number = 0;
     std::size_t pos = 0;
     while (pos < bytes.size()) {
@@ -74,6 +80,24 @@ class Reader {
       if (!line.empty() && line.back() == '\r') line.remove_suffix(1);  // CRLF
       add_card(++number, line);
     }
+    if (bom)
+      report_.note(at(1),
+                   "a UTF-8 byte-order mark before the first card is skipped (it is "
+                   "no card data)");
+    if (dos_eof)
+      report_.note(at(number), "a DOS end-of-file byte (0x1A) after the last card is ignored");
+  }
+
+  static constexpr std::string_view kUtf8Bom = "\xEF\xBB\xBF";
+
+  // A 0x1A as the file's last byte (a line end may follow it): DOS text files end so.
+  static bool strip_dos_end_of_file(std::string_view& bytes) {
+    std::string_view rest = bytes;
+    while (!rest.empty() && (rest.back() == '\n' || rest.back() == '\r')) rest.remove_suffix(1);
+    if (rest.empty() || rest.back() != '\x1A') return false;
+    rest.remove_suffix(1);
+    bytes = rest;
+    return true;
   }
 
   struct Pending {
@@ -133,10 +157,20 @@ class Reader {
           " (and " + std::to_string(bad_bytes - 1) + " more on this card)";
     }
     if (text.size() > static_cast<std::size_t>(kCardColumns)) {
-      pending.push_back({diag::Severity::error, kCardColumns + 1,
-                         "card " + std::to_string(number) + " is " + std::to_string(text.size()) +
-                             " columns long; a card has 80 columns (nothing is dropped "
-                             "silently)"});
+      const std::size_t punched = trim_right(text).size();
+      if (punched <= static_cast<std::size_t>(kCardColumns)) {
+        if (!noted_blanks_past_80_) {
+          noted_blanks_past_80_ = true;
+          pending.push_back({diag::Severity::note, kCardColumns + 1,
+                             "blanks past column 80 ignored (a card has 80 columns, and a blank "
+                             "is no hole); said once per deck"});
+        }
+      } else {
+        pending.push_back({diag::Severity::error, kCardColumns + 1,
+                           "card " + std::to_string(number) + " is " + std::to_string(punched) +
+                               " columns long; a card has 80 columns (nothing is dropped "
+                               "silently)"});
+      }
       text.resize(kCardColumns);
     }
     text.resize(kCardColumns, ' ');
@@ -282,6 +316,7 @@ class Reader {
   CardDeck deck_;
   Reporter report_;
   bool warned_lower_case_ = false;
+  bool noted_blanks_past_80_ = false;
 };
 
 }  // namespace

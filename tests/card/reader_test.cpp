@@ -125,6 +125,61 @@ TEST(CardImages, LowerCaseIsFoldedWithOneWarningPerDeck) {
   EXPECT_NE(w[0].message.find("lower case"), std::string::npos);
 }
 
+// Card images as modern files carry them: a byte-order mark, CRLF (above), blanks past
+// column 80, a DOS end-of-file byte; each noted, none an error.
+TEST(ModernFiles, ByteOrderMarkIsSkippedWithANote) {
+  Read r("\xEF\xBB\xBF TITLE\n $START NTYPE=4,$END\n");
+  EXPECT_TRUE(r.errors().empty());
+  EXPECT_EQ(r.deck.cards[0].image.substr(0, 6), " TITLE");
+  ASSERT_EQ(r.notes().size(), 3u);  // the mark, the implied 6/7/8/9, the charset
+  EXPECT_EQ(r.notes()[0].where.card, 1);
+  EXPECT_NE(r.notes()[0].message.find("byte-order mark"), std::string::npos);
+  // Only before the first card: elsewhere it is three bytes outside printable ASCII.
+  Read late(" TITLE\n\xEF\xBB\xBF $START NTYPE=4,$END\n");
+  ASSERT_EQ(late.errors().size(), 1u);
+  EXPECT_EQ(late.errors()[0].where.card, 2);
+  EXPECT_EQ(late.errors()[0].where.column, 1);
+}
+
+TEST(ModernFiles, BlanksPastColumn80AreAcceptedWithOneNoteADeck) {
+  const std::string padded = " $START NTYPE=4,$END" + std::string(75, ' ');
+  Read r(" TITLE" + std::string(90, ' ') + "\n" + padded + "\n");
+  EXPECT_TRUE(r.errors().empty());
+  EXPECT_EQ(r.deck.cards[1].image.size(), 80u);
+  int blanks = 0;
+  for (const auto& n : r.notes())
+    if (n.message.find("blanks past column 80") != std::string::npos) {
+      ++blanks;
+      EXPECT_EQ(n.where.card, 1);
+      EXPECT_EQ(n.where.column, 81);
+    }
+  EXPECT_EQ(blanks, 1);
+}
+
+TEST(ModernFiles, ANonBlankPastColumn80StaysAnErrorAtColumn81) {
+  Read r(" TITLE" + std::string(80, ' ') + "X   \n");
+  const auto e = r.errors();
+  ASSERT_EQ(e.size(), 1u);
+  EXPECT_EQ(e[0].where.column, 81);
+  EXPECT_NE(e[0].message.find("card 1 is 87 columns long"), std::string::npos) << e[0].message;
+}
+
+TEST(ModernFiles, DosEndOfFileByteAfterTheLastCardIsIgnoredWithANote) {
+  for (const std::string& end : {std::string("\x1A"), std::string("\r\n\x1A"),
+                                 std::string("\x1A\r\n")}) {
+    Read r(" TITLE\r\n $START NTYPE=4,$END" + end);
+    EXPECT_TRUE(r.errors().empty());
+    ASSERT_EQ(r.deck.cards.size(), 2u);
+    bool noted = false;
+    for (const auto& n : r.notes()) noted = noted || n.message.find("0x1A") != std::string::npos;
+    EXPECT_TRUE(noted);
+  }
+  // Anywhere else it is a byte outside printable ASCII.
+  Read inside(" TITLE\x1A\n $START NTYPE=4,$END\n");
+  ASSERT_EQ(inside.errors().size(), 1u);
+  EXPECT_EQ(inside.errors()[0].where.column, 7);
+}
+
 struct SeparatorCase {
   const char* text;
   CardKind kind;
