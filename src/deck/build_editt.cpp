@@ -30,7 +30,7 @@ Segment2 build_edit(const namelist::Group& editt, card::Reporter& report, Origin
     return s;
   }
   s.nmode2.assign(static_cast<std::size_t>(n), 0);
-  v.fill_vector("NMODE2", s.nmode2, {n, "the number of values given"});
+  v.fill_vector("NMODE2", s.nmode2, {n, "the number of values given", true});
   int max_modes = 0;
   for (std::size_t i = 0; i < s.nmode2.size(); ++i) {
     const int m = s.nmode2[i];

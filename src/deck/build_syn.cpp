@@ -79,7 +79,7 @@ Segment3 build_synthesis(const namelist::Group& syn, card::Reporter& report, Ori
   }
   if (v.given("IARANG")) {
     s.iarang.assign(static_cast<std::size_t>(cols), 0);
-    v.fill_vector("IARANG", s.iarang, {cols, "the number of values given"});
+    v.fill_vector("IARANG", s.iarang, {cols, "the number of values given", true});
     std::vector<int> where_seen(static_cast<std::size_t>(cols), 0);
     for (std::size_t k = 0; k < s.iarang.size(); ++k) {
       const int value = s.iarang[k];

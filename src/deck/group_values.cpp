@@ -2,6 +2,9 @@
 
 #include <climits>
 #include <cmath>
+#include <limits>
+
+#include "namelist/repair.hpp"
 
 namespace dynalist::deck {
 
@@ -30,8 +33,17 @@ GroupValues::GroupValues(const namelist::Group& group, std::span<const VarSpec> 
   for (const auto& item : group.items) {
     const VarSpec* s = spec(item.name);
     if (!s) {
-      report_.error(item.where, "unknown name " + item.name + " in $" + group.name +
-                                    " (its names are " + names_of(vars) + ")");
+      // A misread letter (NIYPE for NTYPE): the hint names the one name a letter away, or
+      // all of them when there are several (ISYMX: ISYMC or ISYMK), and then guesses none.
+      std::vector<std::string_view> names;
+      for (const auto& v : vars) names.emplace_back(v.name);
+      const std::vector<std::string> near = namelist::repair::one_edit_from(item.name, names);
+      std::optional<diag::FixIt> fix;
+      if (near.size() == 1) fix = diag::FixIt{item.where, item.name, near[0]};
+      report_.error(item.where,
+                    "unknown name " + item.name + " in $" + group.name + " (its names are " +
+                        names_of(vars) + ")",
+                    namelist::repair::did_you_mean(near), std::move(fix));
       continue;
     }
     if (!item.valid || !subscripts_ok(item, *s)) continue;
@@ -64,13 +76,38 @@ diag::SourceRef GroupValues::where(const std::string& name) const {
   return it->second.back()->where;
 }
 
+std::optional<std::string> GroupValues::repaired(const namelist::Value& v, const VarSpec& s,
+                                                 long long room) const {
+  if (v.repeat != 1) return std::nullopt;  // r*c: c stands for r values already
+  namelist::repair::ValueRules rules;
+  rules.integer_only = s.type == VarType::integer;
+  rules.room = room;
+  rules.may_end_in_comma = !v.followed_by_comma;
+  return namelist::repair::value_list(v.text, rules);
+}
+
 template <class T>
-bool GroupValues::convert(const namelist::Value& v, const VarSpec& s, T& out) {
-  if (!v.literal.valid()) return false;  // reported by the grammar
+bool GroupValues::convert(const namelist::Value& v, const VarSpec& s, T& out, long long room) {
+  if (!v.literal.valid()) {
+    // Reported by the grammar, with a hint from the text alone; this layer knows the type
+    // and the room, so its hint stands instead (none if the text's does not fit them).
+    if (v.diagnostic != namelist::Value::kNoDiagnostic) {
+      const auto fixed = repaired(v, s, room);
+      report_.sink().set_hint(
+          v.diagnostic, fixed ? namelist::repair::did_you_mean_text(*fixed) : "",
+          fixed ? namelist::repair::fixit(v.where, v.text, *fixed) : std::nullopt);
+    }
+    return false;
+  }
   if (s.type == VarType::integer) {
     if (!v.literal.is_integer()) {
-      report_.error(v.where, std::string(s.name) + " is INTEGER: the real constant '" + v.text +
-                                 "' is not allowed (write an integer constant)");
+      const std::string message = std::string(s.name) + " is INTEGER: the real constant '" +
+                                  v.text + "' is not allowed (write an integer constant)";
+      if (const auto fixed = repaired(v, s, room))  // NJ=4. for NJ=4, NMODE2(1)=4.0 for 4,0
+        report_.error(v.where, message, namelist::repair::did_you_mean_text(*fixed),
+                      namelist::repair::fixit(v.where, v.text, *fixed));
+      else
+        report_.error(v.where, message);
       return false;
     }
     if (v.literal.integer > INT_MAX || v.literal.integer < INT_MIN) {
@@ -104,7 +141,7 @@ std::optional<T> GroupValues::scalar(const std::string& name) {
     }
     previous = item;
     T v{};
-    if (convert(item->values[0], s, v)) {
+    if (convert(item->values[0], s, v, 1)) {
       result = v;
       origins_.set(name, 1, 1, item->values[0].where);
     }
@@ -173,7 +210,8 @@ long long GroupValues::fill_vector(const std::string& name, std::vector<T>& out,
         break;
       }
       T value{};
-      const bool ok = convert(v, s, value);
+      const long long room = length.from_values ? std::numeric_limits<long long>::max() : n - k + 1;
+      const bool ok = convert(v, s, value, room);
       for (long long r = 0; r < v.repeat; ++r, ++k) {
         const auto idx = static_cast<std::size_t>(k - 1);
         if (seen[idx] && !warned) {
@@ -226,7 +264,7 @@ long long GroupValues::fill_matrix(const std::string& name, Dense<T>& out, const
         break;
       }
       T value{};
-      const bool ok = convert(v, s, value);
+      const bool ok = convert(v, s, value, out.rows - i + 1);
       for (long long r = 0; r < v.repeat; ++r, ++i) {
         if (upper_triangle_only && i > j) {
           report_.error(v.where, element(name, i, j, 2) + " is below the diagonal but " +

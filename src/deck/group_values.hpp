@@ -30,6 +30,7 @@ struct VarSpec {
 struct Extent {
   long long size = 0;
   std::string why;  // e.g. "NJ=4", "NCON+NRIGS+NFREE=4", "the values given"
+  bool from_values{};  // the values given set the size (then any number of them fits)
 };
 
 class GroupValues {
@@ -64,8 +65,12 @@ class GroupValues {
   const namelist::Group& group() const { return group_; }
 
  private:
+  // room: how many values fit from v on (repair hints only).
   template <class T>
-  bool convert(const namelist::Value& v, const VarSpec& s, T& out);
+  bool convert(const namelist::Value& v, const VarSpec& s, T& out, long long room);
+  // The repair of v's text as a list of values of s's type, at most room of them.
+  std::optional<std::string> repaired(const namelist::Value& v, const VarSpec& s,
+                                      long long room) const;
   template <class T>
   std::optional<T> scalar(const std::string& name);
   bool subscripts_ok(const namelist::Item& item, const VarSpec& s);

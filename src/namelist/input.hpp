@@ -17,6 +17,12 @@ struct Value {
   Literal literal;       // invalid when the constant was malformed (already reported)
   std::string text;      // as punched
   diag::SourceRef where;
+  // For the deck builder's repair hints (namelist/repair.hpp): the index in the sink of
+  // the grammar's error about this constant (kNoDiagnostic if none), and whether a ','
+  // follows it on the card (else the list ends after it).
+  std::size_t diagnostic = kNoDiagnostic;
+  bool followed_by_comma = true;
+  static constexpr std::size_t kNoDiagnostic = static_cast<std::size_t>(-1);
 };
 
 struct Subscript {

@@ -2,11 +2,16 @@
 // group heads ($NAME) and ends ($, the rest of the card ignored), reports each error with
 // its card and column and then recovers at the next item or group, so that all the
 // errors of a deck are reported in one run (up to the Sink's limit).
+// Where an error is one of the OCR misreads of namelist/repair.hpp ('$' read as 'S', ','
+// read as '.' or '+'), it carries its repair as a hint and the parse goes on as if the
+// card were repaired, so that one misread does not hide the errors behind it.
 #include "namelist/parse.hpp"
 
+#include <algorithm>
 #include <charconv>
 
 #include "namelist/grammar.hpp"
+#include "namelist/repair.hpp"
 
 namespace dynalist::namelist {
 
@@ -23,6 +28,18 @@ bool is_letter(char c) {
 }
 bool is_alnum(char c) {
   return is_letter(c) || (c >= '0' && c <= '9');
+}
+bool is_digit(char c) {
+  return c >= '0' && c <= '9';
+}
+bool is_separator(char c) {  // what OCR reads for a ',' between values
+  return c == '.' || c == '+';
+}
+bool is_name(std::string_view s) {
+  if (s.empty() || !is_letter(s[0])) return false;
+  for (char c : s)
+    if (!is_alnum(c)) return false;
+  return true;
 }
 
 // Subscripts and repeat counts beyond this are refused here, so that no later arithmetic
@@ -84,9 +101,11 @@ class Driver {
   void outside_group() {
     const std::size_t start = pos_;
     if (text_[pos_] != '$') {
-      report_.error(at(start), quoted(name_or_char(start)) +
-                                   " outside a NAMELIST group (a group starts with " +
-                                   group_list() + ")");
+      const std::string message = quoted(name_or_char(start)) +
+                                  " outside a NAMELIST group (a group starts with " + group_list() +
+                                  ")";
+      if (misread_group_word(start, message, true)) return;
+      report_.error(at(start), message);
       skip_to_dollar();
       return;
     }
@@ -103,30 +122,98 @@ class Driver {
     }
     pos_ = start + 1 + nm.size();
     if (!is_group_name(nm)) {
-      report_.error(at(start), "unknown NAMELIST group $" + std::string(nm) + " (the groups are " +
-                                   group_list() + ")");
+      const std::string message =
+          "unknown NAMELIST group $" + std::string(nm) + " (the groups are " + group_list() + ")";
+      std::vector<std::string_view> names(std::begin(kGroupNames), std::end(kGroupNames));
+      const std::vector<std::string> near = repair::one_edit_from(nm, names);
+      if (near.size() == 1)
+        report_.error(at(start), message, repair::did_you_mean({"$" + near[0]}),
+                      diag::FixIt{at(start + 1), std::string(nm), near[0]});
+      else
+        report_.error(at(start), message, repair::did_you_mean(near), std::nullopt);
       skipping_ = true;  // its items mean nothing: skip to its end
       return;
     }
+    open_group(start, nm);
+  }
+
+  void open_group(std::size_t start, std::string_view name) {
     Group g;
-    g.name = std::string(nm);
+    g.name = std::string(name);
     g.where = at(start);
     g.first_card = g.where.card;
     groups_.push_back(std::move(g));
     open_ = true;
   }
 
+  void report_not_closed(std::size_t pos, std::string_view next) {
+    Group& g = groups_.back();
+    report_.error(at(pos), "group $" + g.name + " (card " + std::to_string(g.first_card) +
+                               ") is not closed before $" + std::string(next) +
+                               " (end a group with '$' or $END)");
+    g.last_card = dt_.card_number_at(pos == 0 ? 0 : pos - 1);
+  }
+
+  // What '$' + word at pos does (word ends at `end`): the head of a group, or the end of
+  // the open one (the rest of the card is then not read).
+  void group_word(std::size_t pos, std::string_view word, std::size_t end) {
+    if (is_group_name(word)) {
+      if (open_) report_not_closed(pos, word);
+      open_ = skipping_ = false;
+      open_group(pos, word);
+      pos_ = end;
+      return;
+    }
+    if (open_) {
+      groups_.back().closed = true;
+      groups_.back().last_card = dt_.card_number_at(pos);
+    }
+    open_ = skipping_ = false;
+    pos_ = end;
+    skip_rest_of_card();
+  }
+
+  // A group head or end at `start` whose '$' OCR read as 'S' (SEND, SSTART), or lost where
+  // a group must open (a bare START): the error `message` with the repair, then the word
+  // is read as what it stands for. False if the word is none of these.
+  bool misread_group_word(std::size_t start, const std::string& message, bool outside) {
+    const std::string_view word = name_at(start);
+    if (item_mark_follows(start + word.size())) return false;  // NAME= or NAME(: an item
+    if (auto g = repair::misread_dollar(word)) {
+      report_.error(at(start), message, repair::did_you_mean({"$" + *g}),
+                    diag::FixIt{at(start), "S", "$"});
+      group_word(start, *g, start + word.size());
+      return true;
+    }
+    if (outside && is_group_name(word)) {
+      // The blank before the name takes the '$' if there is one on the card; else it goes
+      // in, and the rest of the card moves one column right.
+      const bool blank_before = start > 0 && text_[start - 1] == ' ' &&
+                                dt_.card_number_at(start - 1) == dt_.card_number_at(start);
+      diag::FixIt f =
+          blank_before ? diag::FixIt{at(start - 1), " ", "$"} : diag::FixIt{at(start), "", "$"};
+      report_.error(at(start), message, repair::did_you_mean({"$" + std::string(word)}),
+                    std::move(f));
+      group_word(start, word, start + word.size());
+      return true;
+    }
+    return false;
+  }
+
+  std::size_t next_nonblank(std::size_t p) const {
+    while (p < text_.size() && (text_[p] == ' ' || text_[p] == '\n')) ++p;
+    return p;
+  }
+  bool item_mark_follows(std::size_t p) const {
+    p = next_nonblank(p);
+    return p < text_.size() && (text_[p] == '=' || text_[p] == '(');
+  }
+
   // At a '$' inside a group: the group's end, or (an error) the head of the next group.
   void group_end_or_next_head() {
     const std::string_view nm = name_at(pos_ + 1);
     if (is_group_name(nm)) {
-      if (open_) {
-        Group& g = groups_.back();
-        report_.error(at(pos_), "group $" + g.name + " (card " + std::to_string(g.first_card) +
-                                    ") is not closed before $" + std::string(nm) +
-                                    " (end a group with '$' or $END)");
-        g.last_card = dt_.card_number_at(pos_ == 0 ? 0 : pos_ - 1);
-      }
+      if (open_) report_not_closed(pos_, nm);
       open_ = skipping_ = false;  // the '$' is read again as the next group's head
       return;
     }
@@ -155,23 +242,154 @@ class Driver {
         report_.error(at(where),
                       "syntax error: expected " + failure->expected + ", found " + describe(where));
       } else {
-        report_.error(at(start),
-                      "syntax error: expected NAME=value, NAME(i)=values or "
-                      "NAME(i,j)=values, found " +
-                          describe(start));
+        const std::string message =
+            "syntax error: expected NAME=value, NAME(i)=values or NAME(i,j)=values, found " +
+            describe(start);
+        if (misread_group_word(start, message, false)) return;
+        report_.error(at(start), message);
       }
       recover(start);
       return;
     }
     pos_ = static_cast<std::size_t>(it - text_.begin());
-    groups_.back().items.push_back(convert(parsed, start));
-    skip_blanks();
-    if (pos_ < text_.size() && text_[pos_] == ',') {
-      ++pos_;
-    } else if (pos_ < text_.size() && text_[pos_] != '$') {
-      report_.error(at(pos_), "expected ',' or '$' after the values of " + parsed.name +
-                                  ", found " + describe(pos_));
-      recover(pos_);
+    const Ending ending = list_ending(parsed);  // may take a misread end off the last value
+    groups_.back().items.push_back(convert(parsed, start, ending.comma_follows));
+    finish_list(parsed.name, ending);
+  }
+
+  // How an item's value list ends: at a ',' or '$' (fine), or, when OCR misread the card,
+  // at one of the misreads a hint can repair.
+  struct Ending {
+    enum class Kind {
+      fine,          // ',' or '$' (or the end of the deck) follows
+      dollar_as_s,   // 4.SEND, or SEND after the list: '$' read as 'S'
+      separator,     // 1+NEWTAP=, 1.00.NJ=, 0 .NRIGS=: ',' read as '+' or '.'
+      lost_comma,    // 1 IFOUT=: no ',' before the next item
+      syntax_error,  // none of these
+    } kind = Kind::fine;
+    std::size_t at = 0;      // the offset the repair is at
+    std::size_t resume = 0;  // where the parse goes on
+    std::string word;        // dollar_as_s: the group word (END, START, ...)
+    bool comma_follows = false;
+  };
+
+  // Where the token of a value starts in the text (after its r*, if any).
+  std::size_t token_offset(const ast::Value& v) const {
+    const std::size_t value_at = handler_.offset_of(v);
+    const std::size_t found = text_.find(v.text, value_at + (v.repeat ? v.repeat->size() + 1 : 0));
+    return found == std::string_view::npos ? value_at : found;
+  }
+
+  Ending list_ending(ast::Item& parsed) {
+    Ending e;
+    // A value that is SEND or SSTART (the list went on after a ',' to the card that ends
+    // the group), or a token that ends in one ("NTYPE=4.SEND"): '$' read as 'S'.
+    for (std::size_t k = 0; k < parsed.values.size(); ++k) {
+      const ast::Value& v = parsed.values[k];
+      if (k > 0 && !v.repeat) {
+        if (auto g = repair::misread_dollar(v.text)) {
+          e.kind = Ending::Kind::dollar_as_s;
+          e.at = token_offset(v);
+          e.word = *g;
+          parsed.values.resize(k);
+          return e;
+        }
+      }
+      const std::string& token = v.text;
+      for (std::size_t p = 1; p < token.size(); ++p) {
+        if (token[p] != 'S' || !(is_digit(token[p - 1]) || token[p - 1] == '.')) continue;
+        if (auto g = repair::misread_dollar(std::string_view(token).substr(p))) {
+          e.kind = Ending::Kind::dollar_as_s;
+          e.at = token_offset(v) + p;
+          e.word = *g;
+          parsed.values.resize(k + 1);
+          parsed.values.back().text.resize(p);
+          return e;
+        }
+      }
+    }
+    const std::size_t q = next_nonblank(pos_);
+    e.resume = q;
+    if (q >= text_.size() || text_[q] == '$') return e;
+    if (text_[q] == ',') {
+      e.comma_follows = true;
+      e.resume = q + 1;
+      return e;
+    }
+    ast::Value& last = parsed.values.back();
+    std::string& token = last.text;
+    const std::size_t token_at = token_offset(last);
+    if (auto g = repair::misread_dollar(name_at(q)); g && !item_mark_follows(q + 1 + g->size())) {
+      e.kind = Ending::Kind::dollar_as_s;
+      e.at = q;
+      e.word = *g;
+      return e;
+    }
+    e.comma_follows = true;
+    e.kind = Ending::Kind::separator;
+    // "1.00.NJ=": the token ran on into the next item's name.
+    const std::size_t sep = token.find_last_of(".+");
+    if ((text_[q] == '=' || text_[q] == '(') && sep != std::string::npos && sep > 0 &&
+        is_name(std::string_view(token).substr(sep + 1)) &&
+        std::any_of(token.begin(), token.begin() + static_cast<std::ptrdiff_t>(sep), is_digit)) {
+      e.at = token_at + sep;
+      e.resume = e.at + 1;
+      token.resize(sep);
+      return e;
+    }
+    // "0 .NRIGS=": the separator stands alone.
+    if (is_separator(text_[q]) && item_starts_at(q + 1)) {
+      e.at = q;
+      e.resume = q + 1;
+      return e;
+    }
+    if (is_letter(text_[q]) && item_starts_at(q)) {
+      // "NJ=4." then "IFOUT=0." on the next card: the '.' that ends the list is the ','.
+      if (token.size() >= 2 && is_separator(token.back()) &&
+          (is_digit(token[token.size() - 2]) || token[token.size() - 2] == '.')) {
+        e.at = token_at + token.size() - 1;
+        token.pop_back();
+        return e;
+      }
+      e.kind = Ending::Kind::lost_comma;
+      e.at = token_at + token.size();
+      return e;
+    }
+    e.kind = Ending::Kind::syntax_error;
+    e.comma_follows = false;
+    return e;
+  }
+
+  void finish_list(const std::string& name, const Ending& e) {
+    using K = Ending::Kind;
+    const std::string expected = "expected ',' or '$' after the values of " + name + ", found ";
+    switch (e.kind) {
+      case K::fine:
+        pos_ = e.resume;
+        return;
+      case K::dollar_as_s:
+        report_.error(at(e.at), expected + describe(e.at), repair::did_you_mean({"$" + e.word}),
+                      diag::FixIt{at(e.at), "S", "$"});
+        group_word(e.at, e.word, e.at + 1 + e.word.size());
+        return;
+      case K::separator:
+        report_.error(at(e.at), expected + describe(e.at), "did you mean ','?",
+                      diag::FixIt{at(e.at), std::string(1, text_[e.at]), ","});
+        pos_ = e.resume;
+        return;
+      case K::lost_comma: {
+        // The blank after the value takes the ','; a value that ends in column 80 has none.
+        std::optional<diag::FixIt> f;
+        if (e.at < text_.size() && text_[e.at] == ' ') f = diag::FixIt{at(e.at), " ", ","};
+        report_.error(at(e.at), expected + describe(e.resume),
+                      f ? "did you mean ','?" : "a ',' is missing here", std::move(f));
+        pos_ = e.resume;
+        return;
+      }
+      case K::syntax_error:
+        report_.error(at(e.resume), expected + describe(e.resume));
+        recover(e.resume);
+        return;
     }
   }
 
@@ -204,7 +422,7 @@ class Driver {
     return x3::phrase_parse(it, text_.end(), parser, x3::ascii::space);
   }
 
-  Item convert(const ast::Item& parsed, std::size_t start) {
+  Item convert(const ast::Item& parsed, std::size_t start, bool comma_follows) {
     Item out;
     out.name = parsed.name;
     out.where = at(start);
@@ -215,22 +433,31 @@ class Driver {
       if (r.literal.is_integer() && r.literal.integer >= 1 && r.literal.integer <= kMaxCount) {
         sub.value = r.literal.integer;
       } else {
-        report_.error(sub.where, "subscript '" + s.text + "' of " + parsed.name +
-                                     " is not a positive integer constant (at most " +
-                                     std::to_string(kMaxCount) + ")");
+        const std::string message = "subscript '" + s.text + "' of " + parsed.name +
+                                    " is not a positive integer constant (at most " +
+                                    std::to_string(kMaxCount) + ")";
+        const auto others = static_cast<long long>(parsed.subscripts.size()) - 1;
+        if (auto fixed = repair::subscripts(s.text, 2 - others))
+          report_.error(sub.where, message, repair::did_you_mean_text(*fixed),
+                        repair::fixit(sub.where, s.text, *fixed));
+        else
+          report_.error(sub.where, message);
         out.valid = false;
       }
       out.subscripts.push_back(sub);
     }
     out.values.reserve(parsed.values.size());
-    for (const auto& v : parsed.values) out.values.push_back(convert(v));
+    for (std::size_t k = 0; k < parsed.values.size(); ++k)
+      out.values.push_back(
+          convert(parsed.values[k], k + 1 < parsed.values.size() || comma_follows));
     return out;
   }
 
-  Value convert(const ast::Value& v) {
+  Value convert(const ast::Value& v, bool followed_by_comma) {
     Value out;
     out.text = v.text;
     out.where = at(handler_.offset_of(v));
+    out.followed_by_comma = followed_by_comma;
     if (v.repeat) {
       const std::string& r = *v.repeat;
       long long n = 0;
@@ -249,10 +476,22 @@ class Driver {
     const LiteralResult lit = parse_literal(v.text);
     out.literal = lit.literal;
     using P = LiteralResult::Problem;
-    if (lit.problem == P::underflow)
+    if (lit.problem == P::underflow) {
       report_.warning(out.where, lit.message);
-    else if (lit.problem != P::none)
-      report_.error(out.where, lit.message);
+    } else if (lit.problem != P::none) {
+      // A hint from the text alone; the deck builder, which knows the variable's type and
+      // dimensions, may replace it (namelist::Value::diagnostic).
+      repair::ValueRules rules;
+      rules.may_end_in_comma = !followed_by_comma;
+      std::optional<std::string> fixed;
+      if (!v.repeat) fixed = repair::value_list(v.text, rules);  // r*c: the r is not its text
+      if (fixed)
+        report_.error(out.where, lit.message, repair::did_you_mean_text(*fixed),
+                      repair::fixit(out.where, v.text, *fixed));
+      else
+        report_.error(out.where, lit.message);
+      out.diagnostic = report_.last_index();
+    }
     return out;
   }
 
