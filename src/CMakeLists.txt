@@ -1,10 +1,12 @@
 # Modules, dependencies one way:
 # io (files), diag -> card -> namelist -> deck -> numeric -> {tape, listing, json} -> hunt -> cli
+# archive (listing reader, compare, fix) needs only deck and io; cli uses it.
 add_subdirectory(io)
 add_subdirectory(diag)
 add_subdirectory(card)
 add_subdirectory(namelist)
 add_subdirectory(deck)
+add_subdirectory(archive)
 add_subdirectory(numeric)
 add_subdirectory(tape)
 add_subdirectory(listing)

@@ -27,6 +27,7 @@ dynalist_test_dir(json dynalist_json)
 dynalist_test_dir(hunt dynalist_hunt)
 dynalist_test_dir(cli dynalist_cli)
 dynalist_test_dir(faults dynalist_cli nlohmann_json::nlohmann_json)
+dynalist_test_dir(archive dynalist_archive nlohmann_json::nlohmann_json)
 
 if(DYNALIST_BENCHMARKS AND benchmark_FOUND)
   add_subdirectory(bench)

@@ -5,6 +5,7 @@
 #include <exception>
 #include <iostream>
 
+#include "cli/archive_commands.hpp"
 #include "cli/commands.hpp"
 #include "cli/job.hpp"
 
@@ -71,6 +72,32 @@ int main(int argc, char** argv) {
   dump_cmd->callback([&] { status = run_tape_dump(dump, std::cout, std::cerr); });
 
   add_hunting_commands(app, status);
+
+  CompareCommand cmp;
+  auto* cmp_cmd = app.add_subcommand(
+      "compare", "compare a rerun with an archived listing (the program's, or a printout's scan)");
+  cmp_cmd->add_option("archive", cmp.archive, "the archived listing")->required();
+  cmp_cmd->add_option("rerun", cmp.rerun, "a listing, or a deck or MODEL.json to run")->required();
+  cmp_cmd->add_option("--rtol", cmp.rtol, "relative tolerance: |a-b| <= R max(|a|,|b|)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmp_cmd->add_option("--json", cmp.json_out, "write the comparison as JSON to this file");
+  add_read_options(*cmp_cmd, charset, expand_tabs);
+  cmp_cmd->callback([&] {
+    cmp.read = {parse_charset(charset), expand_tabs};
+    status = run_compare(cmp, std::cout, std::cerr);
+  });
+
+  FixCommand fix;
+  auto* fix_cmd = app.add_subcommand("fix", "repair an OCR'd deck: apply every unambiguous hint");
+  fix_cmd->add_option("input", fix.input, "the deck")->required();
+  fix_cmd->add_option("-o,--output", fix.output, "the repaired deck (written only if it reads)")
+      ->required();
+  add_read_options(*fix_cmd, charset, expand_tabs);
+  fix_cmd->callback([&] {
+    fix.read = {parse_charset(charset), expand_tabs};
+    status = run_fix(fix, std::cerr);
+  });
 
   try {
     app.parse(argc, argv);

@@ -1,0 +1,1 @@
+dynalist_module(archive dynalist_deck dynalist_io nlohmann_json::nlohmann_json)

@@ -1,0 +1,513 @@
+// The reader in two steps: the lines become words (what a scan added around the listing is
+// taken off: markup, page numbers and running headers, carriage control), then one pass
+// over the words finds the headings and gives each block its numbers. Numbers are placed by
+// what the block expects (a count from NJ, NFREE, NCOMP, NROWG when the archive printed it;
+// a ROW or COLUMN line; one root or one vector entry a line), so that a lost line break or
+// a lost ROW line does not shift what follows.
+#include "archive/listing_reader.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <optional>
+
+#include "archive/headings.hpp"
+#include "archive/number_text.hpp"
+
+namespace dynalist::archive {
+
+namespace {
+
+struct Word {
+  std::string text;
+  int line = 0;
+  bool first = false;  // first word of its line
+};
+
+bool has_letter(std::string_view s) {
+  for (char c : s)
+    if (std::isalpha(static_cast<unsigned char>(c))) return true;
+  return false;
+}
+
+int letter_count(std::string_view s) {
+  int n = 0;
+  for (char c : s) n += std::isalpha(static_cast<unsigned char>(c)) ? 1 : 0;
+  return n;
+}
+
+std::string upper(std::string_view s) {
+  std::string out(s);
+  for (char& c : out) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return out;
+}
+
+// What converters add: heading marks (####), HTML tags (<b>, <sup>), markdown escapes (\$).
+std::string without_markup(std::string_view line) {
+  std::string out;
+  std::size_t i = 0;
+  std::size_t lead = 0;
+  while (lead < line.size() && line[lead] == ' ') ++lead;
+  if (lead < line.size() && line[lead] == '#') {
+    std::size_t q = lead;
+    while (q < line.size() && line[q] == '#') ++q;
+    if (q == line.size() || line[q] == ' ') i = q;
+  }
+  for (; i < line.size(); ++i) {
+    const char c = line[i];
+    if (c == '<') {
+      const std::size_t close = line.find('>', i);
+      if (close != std::string_view::npos && close - i <= 40 &&
+          (i + 1 < line.size() &&
+           (std::isalpha(static_cast<unsigned char>(line[i + 1])) || line[i + 1] == '/'))) {
+        out.push_back(' ');
+        i = close;
+        continue;
+      }
+    }
+    if (c == '\\' && i + 1 < line.size() && std::ispunct(static_cast<unsigned char>(line[i + 1]))) {
+      out.push_back(line[++i]);
+      continue;
+    }
+    out.push_back(c == '\t' || c == '\f' || c == '\v' || c == '\r' ? ' ' : c);
+  }
+  return out;
+}
+
+std::vector<std::string> split_words(std::string_view line) {
+  std::vector<std::string> out;
+  std::size_t i = 0;
+  while (i < line.size()) {
+    while (i < line.size() && line[i] == ' ') ++i;
+    std::size_t j = i;
+    while (j < line.size() && line[j] != ' ') ++j;
+    if (j > i) out.emplace_back(line.substr(i, j - i));
+    i = j;
+  }
+  return out;
+}
+
+// A page number ("- 12 -", "12", "Page 12") or a running header ("Table 4 (Continued)").
+bool is_page_furniture(const std::vector<std::string>& words) {
+  if (words.empty()) return false;
+  for (const std::string& w : words) {
+    std::string letters;
+    for (char c : upper(w))
+      if (c >= 'A' && c <= 'Z') letters.push_back(c);
+    if (letters == "TABLE" || letters == "CONTINUED" || letters == "PAGE") return true;
+  }
+  if (words.size() == 3 && ascii_lookalikes(words[0]) == "-" && ascii_lookalikes(words[2]) == "-")
+    return std::all_of(words[1].begin(), words[1].end(),
+                       [](char c) { return std::isdigit(static_cast<unsigned char>(c)); });
+  return false;
+}
+
+// The words of the file, line by line, with the carriage control taken off: a '0', '1' or
+// '+' before the first word of a heading ("0ROW", "1EIGENVALUES", "0  REAL"). Number lines
+// carry a blank there, which the split drops anyway.
+std::vector<Word> words_of(std::string_view text, std::vector<std::string>& lines) {
+  std::vector<Word> out;
+  std::size_t pos = 0;
+  int number = 0;
+  while (pos < text.size()) {
+    std::size_t end = text.find('\n', pos);
+    if (end == std::string_view::npos) end = text.size();
+    std::string_view raw = text.substr(pos, end - pos);
+    pos = end + 1;
+    ++number;
+    if (!raw.empty() && raw.back() == '\r') raw.remove_suffix(1);
+    lines.emplace_back(raw);
+    std::vector<std::string> words = split_words(without_markup(raw));
+    if (words.empty() || is_page_furniture(words)) continue;
+    std::string& first = words[0];
+    const bool control = first.size() == 1 && (first == "0" || first == "1" || first == "+");
+    if (control && words.size() > 1 && has_letter(words[1]) && !read_numbers(words[1])) {
+      words.erase(words.begin());
+    } else if (first.size() > 1 && (first[0] == '0' || first[0] == '1' || first[0] == '+') &&
+               std::isupper(static_cast<unsigned char>(first[1]))) {
+      first.erase(0, 1);
+    }
+    for (std::size_t k = 0; k < words.size(); ++k)
+      out.push_back({std::move(words[k]), number, k == 0});
+  }
+  return out;
+}
+
+enum class Part {
+  none,
+  component_name,
+  count,  // NJ, NCON, NRIGS, NFREE, NCOMP, NROWG: one integer
+  matrix,
+  list,  // NCORCN, PRENAM, IARANG
+  eigenvalues,
+  vector_root,
+  vector_entries,
+};
+
+class Reader {
+ public:
+  explicit Reader(std::string_view text) { words_ = words_of(text, out_.lines); }
+
+  Listing run() {
+    for (std::size_t i = 0; i < words_.size(); ++i) {
+      const Word& w = words_[i];
+      if (w.line != pending_line_) flush_pairs(w.line);
+      if (auto numbers = read_numbers(w.text)) {
+        prose_ = 0;
+        for (NumberText& n : *numbers) number(std::move(n), w.line);
+        continue;
+      }
+      if (!has_letter(w.text)) continue;  // punctuation, scan noise
+      if (const std::size_t used = subheading(i)) {
+        i += used - 1;
+        prose_ = 0;
+        continue;
+      }
+      std::vector<std::string_view> ahead;
+      for (std::size_t k = i; k < words_.size() && k < i + 40; ++k) ahead.push_back(words_[k].text);
+      if (auto h = match_heading(ahead, w.first)) {
+        start(h->kind, w.line);
+        i += h->tokens - 1;
+        prose_ = 0;
+        continue;
+      }
+      // A word: a list of integers ends at it; two in a row (prose, another program
+      // heading) end any block.
+      if (letter_count(w.text) >= 2) {
+        if (part_ == Part::list || part_ == Part::count || part_ == Part::component_name ||
+            ++prose_ >= 2)
+          end_part();
+      }
+    }
+    flush_pairs(0);
+    drop_empty();
+    return std::move(out_);
+  }
+
+ private:
+  ComponentBlock& component() { return out_.components.back(); }
+  SynthesisBlock& synthesis() { return out_.syntheses.back(); }
+  ResultsBlock& results() { return out_.results.back(); }
+
+  void end_part() {
+    flush_pairs(0);
+    part_ = Part::none;
+  }
+
+  // ROW n / COLUMN n in a matrix, REAL IMAGINARY in a vector: how many words it took.
+  std::size_t subheading(std::size_t i) {
+    const std::string l = heading_letters(words_[i].text);
+    const bool next_is_integer = i + 1 < words_.size() && is_integer(words_[i + 1].text);
+    // ROW (R0W, RDW) in a matrix listed by rows; COLUMN (C0LUMN, COLUMM) in G.
+    const bool row = !matrix_is_g_ && l.size() == 3 && prefix_distance("ROW", l, 1);
+    const bool column =
+        matrix_is_g_ && l.size() >= 5 && l.size() <= 7 && prefix_distance("COLUMN", l, 1);
+    if (part_ == Part::matrix && next_is_integer && (row || column)) {
+      Row r;
+      r.number = std::stoi(*integer_text(words_[i + 1].text));
+      r.line = words_[i].line;
+      matrix().rows.push_back(std::move(r));
+      return 2;
+    }
+    if ((part_ == Part::vector_entries || part_ == Part::vector_root) && l == "REAL" &&
+        i + 1 < words_.size() &&
+        prefix_distance("IMAGINARY", heading_letters(words_[i + 1].text), 2))
+      return 2;
+    return 0;
+  }
+
+  static std::optional<std::string> integer_text(std::string_view word) {
+    auto n = read_numbers(word);
+    if (!n || n->size() != 1 || (*n)[0].form != NumberText::Form::integer) return std::nullopt;
+    return (*n)[0].read_as;
+  }
+  static bool is_integer(std::string_view word) {
+    auto t = integer_text(word);
+    return t && t->size() <= 6 && (*t)[0] != '-';
+  }
+
+  Matrix& matrix() {
+    if (matrix_is_g_) return synthesis().g;
+    switch (matrix_kind_) {
+      case Heading::amass:
+        return component().amass;
+      case Heading::damp:
+        return component().damp;
+      case Heading::stiff:
+        return component().stiff;
+      default:
+        return component().phi;
+    }
+  }
+
+  // Open a component (or synthesis) block unless the current one lacks this part.
+  void need_component(bool has_part) {
+    if (out_.components.empty() || has_part || last_started_ != Family::component)
+      out_.components.push_back({});
+    last_started_ = Family::component;
+  }
+  void need_synthesis(bool has_part) {
+    if (out_.syntheses.empty() || has_part || last_started_ != Family::synthesis)
+      out_.syntheses.push_back({});
+    last_started_ = Family::synthesis;
+  }
+
+  void start(Heading kind, int line) {
+    flush_pairs(0);
+    part_ = Part::none;
+    count_ = nullptr;
+    switch (kind) {
+      case Heading::component:
+        out_.components.push_back({});
+        last_started_ = Family::component;
+        component().line = line;
+        part_ = Part::component_name;
+        break;
+      case Heading::nj:
+      case Heading::ncon:
+      case Heading::nrigs:
+      case Heading::nfree: {
+        auto field = [&](ComponentBlock& c) -> std::optional<Number>& {
+          return kind == Heading::nj      ? c.nj
+                 : kind == Heading::ncon  ? c.ncon
+                 : kind == Heading::nrigs ? c.nrigs
+                                          : c.nfree;
+        };
+        need_component(!out_.components.empty() && field(component()).has_value());
+        if (component().line == 0) component().line = line;
+        count_ = &field(component());
+        part_ = Part::count;
+        break;
+      }
+      case Heading::amass:
+      case Heading::damp:
+      case Heading::stiff:
+      case Heading::phi: {
+        matrix_is_g_ = false;
+        matrix_kind_ = kind;
+        need_component(!out_.components.empty() && matrix().present);
+        if (component().line == 0) component().line = line;
+        matrix().present = true;
+        matrix().line = line;
+        part_ = Part::matrix;
+        break;
+      }
+      case Heading::free_coordinates:
+        need_component(!out_.components.empty() && component().free_coordinates.has_value());
+        if (component().line == 0) component().line = line;
+        component().free_coordinates.emplace();
+        list_ = &*component().free_coordinates;
+        list_limit_ = known(component().nfree);
+        list_form_ = NumberText::Form::integer;
+        part_ = list_limit_ == 0 ? Part::none : Part::list;
+        break;
+      case Heading::synthesis:
+        out_.syntheses.push_back({});
+        last_started_ = Family::synthesis;
+        synthesis().line = line;
+        break;
+      case Heading::ncomp:
+      case Heading::nrowg: {
+        need_synthesis(!out_.syntheses.empty() &&
+                       (kind == Heading::ncomp ? synthesis().ncomp : synthesis().nrowg));
+        if (synthesis().line == 0) synthesis().line = line;
+        count_ = kind == Heading::ncomp ? &synthesis().ncomp : &synthesis().nrowg;
+        part_ = Part::count;
+        break;
+      }
+      case Heading::prenam:
+        need_synthesis(!out_.syntheses.empty() && synthesis().prenam.has_value());
+        if (synthesis().line == 0) synthesis().line = line;
+        synthesis().prenam.emplace();
+        list_ = &*synthesis().prenam;
+        list_limit_ = known(synthesis().ncomp);
+        list_form_ = NumberText::Form::fixed;
+        part_ = Part::list;
+        break;
+      case Heading::g:
+        matrix_is_g_ = true;
+        need_synthesis(!out_.syntheses.empty() && synthesis().g.present);
+        if (synthesis().line == 0) synthesis().line = line;
+        synthesis().g.present = true;
+        synthesis().g.line = line;
+        part_ = Part::matrix;
+        break;
+      case Heading::iarang:
+        need_synthesis(!out_.syntheses.empty() && synthesis().iarang.has_value());
+        if (synthesis().line == 0) synthesis().line = line;
+        synthesis().iarang.emplace();
+        list_ = &*synthesis().iarang;
+        list_limit_ =
+            synthesis().g.present ? static_cast<long long>(synthesis().g.rows.size()) : -1;
+        if (list_limit_ == 0) list_limit_ = -1;
+        list_form_ = NumberText::Form::integer;
+        part_ = Part::list;
+        break;
+      case Heading::eigenvalues:
+        out_.results.push_back({});
+        last_started_ = Family::results;
+        results().line = line;
+        results().has_eigenvalues = true;
+        part_ = Part::eigenvalues;
+        break;
+      case Heading::eigenvector:
+        if (out_.results.empty() || last_started_ != Family::results) {
+          out_.results.push_back({});
+          results().line = line;
+        }
+        last_started_ = Family::results;
+        results().vectors.push_back({});
+        results().vectors.back().line = line;
+        part_ = Part::vector_root;
+        break;
+      case Heading::other:
+        last_started_ = Family::none;
+        break;
+    }
+  }
+
+  // A count the archive printed (NFREE=6), or -1 when it did not.
+  static long long known(const std::optional<Number>& n) {
+    if (!n) return -1;
+    return static_cast<long long>(n->value);
+  }
+
+  // How many values a row of the current matrix holds, if the archive says (-1 if not).
+  long long row_length() {
+    if (matrix_is_g_) return known(synthesis().nrowg);
+    const ComponentBlock& c = component();
+    if (matrix_kind_ != Heading::phi) return known(c.nj);
+    if (!c.ncon || !c.nrigs || !c.nfree) return -1;
+    return known(c.ncon) + known(c.nrigs) + known(c.nfree);
+  }
+
+  static Number as_number(NumberText&& n, int line) {
+    return {std::move(n.text), std::move(n.read_as), n.value, line};
+  }
+
+  void number(NumberText&& n, int line) {
+    using F = NumberText::Form;
+    switch (part_) {
+      case Part::none:
+        return;
+      case Part::component_name:
+        if (n.form == F::e_format || n.form == F::special) return;
+        component().name = as_number(std::move(n), line);
+        part_ = Part::none;
+        return;
+      case Part::count:
+        if (n.form != F::integer) return;
+        *count_ = as_number(std::move(n), line);
+        part_ = Part::none;
+        return;
+      case Part::matrix: {
+        if (n.form == F::integer) return;  // a page number, a lost ROW's number
+        Matrix& m = matrix();
+        const long long length = row_length();
+        if (m.rows.empty() ||
+            (length > 0 && static_cast<long long>(m.rows.back().values.size()) >= length)) {
+          Row r;
+          r.number = m.rows.empty() ? 1 : m.rows.back().number + 1;
+          r.line = line;
+          m.rows.push_back(std::move(r));
+        }
+        m.rows.back().values.push_back(as_number(std::move(n), line));
+        return;
+      }
+      case Part::list: {
+        const bool integer_list = list_form_ == F::integer;
+        if (integer_list ? n.form != F::integer : (n.form == F::e_format || n.form == F::special))
+          return;
+        list_->push_back(as_number(std::move(n), line));
+        if (list_limit_ >= 0 && static_cast<long long>(list_->size()) >= list_limit_)
+          part_ = Part::none;
+        return;
+      }
+      case Part::eigenvalues:
+      case Part::vector_entries:
+        if (n.form == F::integer) return;
+        pending_.push_back(as_number(std::move(n), line));
+        pending_line_ = line;
+        return;
+      case Part::vector_root: {
+        if (n.form == F::integer) return;
+        root_parts_.push_back(as_number(std::move(n), line));
+        if (root_parts_.size() == 2) {
+          Eigenvector& v = results().vectors.back();
+          v.root = Pair{std::move(root_parts_[0]), std::move(root_parts_[1]), line};
+          root_parts_.clear();
+          part_ = Part::vector_entries;
+        }
+        return;
+      }
+    }
+  }
+
+  // The numbers of one line of a two-column block become pairs; an odd one out waits for
+  // the next line only if that line is odd too (a pair broken over two lines), else it is
+  // recorded as unpaired.
+  // next_line 0: the block ends here.
+  void flush_pairs(int next_line) {
+    pending_line_ = next_line;
+    if (pending_.empty() && (!carried_ || next_line != 0)) return;
+    const char* block = part_ == Part::eigenvalues ? "EIGENVALUES" : "an eigenvector";
+    std::vector<Pair>* into = part_ == Part::eigenvalues      ? &results().eigenvalues
+                              : part_ == Part::vector_entries ? &results().vectors.back().entries
+                                                              : nullptr;
+    if (carried_) {
+      if (pending_.size() % 2 == 1)
+        pending_.insert(pending_.begin(), std::move(*carried_));
+      else
+        out_.unpaired.push_back({std::move(*carried_), block});
+      carried_.reset();
+    }
+    for (std::size_t k = 0; k + 1 < pending_.size(); k += 2) {
+      const int line = pending_[k].line;
+      if (into) into->push_back({std::move(pending_[k]), std::move(pending_[k + 1]), line});
+    }
+    if (pending_.size() % 2 == 1) {
+      if (next_line != 0 && into)
+        carried_ = std::move(pending_.back());  // its other half may be on the next line
+      else
+        out_.unpaired.push_back({std::move(pending_.back()), block});
+    }
+    pending_.clear();
+  }
+
+  void drop_empty() {
+    std::erase_if(out_.components, [](const ComponentBlock& c) {
+      return !c.name && !c.nj && !c.ncon && !c.nrigs && !c.nfree && !c.amass.present &&
+             !c.damp.present && !c.stiff.present && !c.phi.present && !c.free_coordinates;
+    });
+    std::erase_if(out_.syntheses, [](const SynthesisBlock& s) {
+      return !s.ncomp && !s.nrowg && !s.prenam && !s.g.present && !s.iarang;
+    });
+    std::erase_if(out_.results,
+                  [](const ResultsBlock& r) { return r.eigenvalues.empty() && r.vectors.empty(); });
+  }
+
+  enum class Family { none, component, synthesis, results };
+
+  std::vector<Word> words_;
+  Listing out_;
+  Part part_ = Part::none;
+  Family last_started_ = Family::none;
+  int prose_ = 0;
+  std::optional<Number>* count_ = nullptr;
+  Heading matrix_kind_ = Heading::amass;
+  bool matrix_is_g_ = false;
+  std::vector<Number>* list_ = nullptr;
+  long long list_limit_ = -1;
+  NumberText::Form list_form_ = NumberText::Form::integer;
+  std::vector<Number> pending_;
+  std::optional<Number> carried_;
+  int pending_line_ = 0;
+  std::vector<Number> root_parts_;
+};
+
+}  // namespace
+
+Listing read_listing(std::string_view text) {
+  return Reader(text).run();
+}
+
+}  // namespace dynalist::archive
