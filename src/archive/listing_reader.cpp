@@ -153,6 +153,7 @@ class Reader {
       if (w.line != pending_line_) flush_pairs(w.line);
       if (auto numbers = read_numbers(w.text)) {
         prose_ = 0;
+        resume_after_prose(numbers->front(), i);
         for (NumberText& n : *numbers) number(std::move(n), w.line);
         continue;
       }
@@ -173,9 +174,13 @@ class Reader {
       // A word: a list of integers ends at it; two in a row (prose, another program
       // heading) end any block.
       if (letter_count(w.text) >= 2) {
-        if (part_ == Part::list || part_ == Part::count || part_ == Part::component_name ||
-            ++prose_ >= 2)
+        if (part_ == Part::list || part_ == Part::count || part_ == Part::component_name) {
           end_part();
+        } else if (++prose_ >= 2 && part_ != Part::none) {
+          suspended_ = part_;
+          suspended_line_ = w.line;
+          end_part();
+        }
       }
     }
     flush_pairs(0);
@@ -191,6 +196,21 @@ class Reader {
   void end_part() {
     flush_pairs(0);
     part_ = Part::none;
+  }
+
+  // Words end a block of numbers; but a running header the scan kept ("DYNALIST INTERIM
+  // REPORT") is words too: when a line of the block's kind of numbers and nothing else
+  // comes within a few lines, with no heading between, the block goes on.
+  void resume_after_prose(const NumberText& n, std::size_t i) {
+    if (suspended_ == Part::none) return;
+    const int line = words_[i].line;
+    bool numbers_only = n.form == NumberText::Form::e_format || n.form == NumberText::Form::zero;
+    for (std::size_t k = i; numbers_only && k > 0 && words_[k - 1].line == line; --k)
+      numbers_only = letter_count(words_[k - 1].text) < 2;
+    for (std::size_t k = i; numbers_only && k < words_.size() && words_[k].line == line; ++k)
+      numbers_only = letter_count(words_[k].text) < 2 || read_numbers(words_[k].text).has_value();
+    if (part_ == Part::none && numbers_only && line - suspended_line_ <= 4) part_ = suspended_;
+    suspended_ = Part::none;
   }
 
   // ROW n / COLUMN n in a matrix, REAL IMAGINARY in a vector: how many words it took.
@@ -254,6 +274,7 @@ class Reader {
   void start(Heading kind, int line) {
     flush_pairs(0);
     part_ = Part::none;
+    suspended_ = Part::none;
     count_ = nullptr;
     switch (kind) {
       case Heading::component:
@@ -490,6 +511,8 @@ class Reader {
   std::vector<Word> words_;
   Listing out_;
   Part part_ = Part::none;
+  Part suspended_ = Part::none;  // the block prose interrupted, for a few lines
+  int suspended_line_ = 0;
   Family last_started_ = Family::none;
   int prose_ = 0;
   std::optional<Number>* count_ = nullptr;

@@ -84,7 +84,7 @@ std::optional<std::vector<Span>> scan(std::string_view s) {
     if (fraction == 0 &&
         s.substr(sp.begin, pos - sp.begin).find_first_not_of("+-0.") == std::string_view::npos)
       sp.form = F::zero;
-    if (pos < s.size() && (s[pos] == 'E' || s[pos] == 'D')) {
+    if (pos < s.size() && (s[pos] == 'E' || s[pos] == 'D' || s[pos] == 'e' || s[pos] == 'd')) {
       std::size_t p = pos + 1;
       if (p < s.size() && is_sign(s[p])) ++p;
       std::size_t e = digits_at(s, p);
@@ -117,7 +117,7 @@ double value_of(std::string_view read_as, NumberText::Form form) {
   }
   std::string copy(read_as);
   for (char& c : copy)
-    if (c == 'D') c = 'E';
+    if (c == 'D' || c == 'd' || c == 'e') c = 'E';
   // 1.00000+100: strtod wants the E.
   const std::size_t sign = copy.find_first_of("+-", 1);
   if (sign != std::string::npos && copy.find('E') == std::string::npos) copy.insert(sign, "E");

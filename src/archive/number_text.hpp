@@ -1,6 +1,7 @@
 // Numbers as a listing prints them (LISTING.md's edit descriptors) and as a scan of one
 // holds them: 1PEw.d (`-5.257933E+01`, `1.00000+100`), `0.` for zero, F (`1.00`), I
-// (`    8`), `I` / `R` / `-R` / `***`; fixed fields run together (`0.-1.55000E+03`); and the
+// (`    8`), `I` / `R` / `-R` / `***` (and a transcription's lower-case `e`); fixed fields
+// run together (`0.-1.55000E+03`); and the
 // OCR confusions repaired inside a number where the result is well formed (',' for '.',
 // 'O' or 'C' for '0', 'l' or 'I' for '1', and their Greek and Cyrillic look-alikes).
 #pragma once

@@ -164,6 +164,25 @@ TEST(ListingReader, ProseEndsABlock) {
   EXPECT_EQ(l.results[0].eigenvalues.size(), 1u);
 }
 
+TEST(ListingReader, ARunningHeaderOfWordsDoesNotEndTheBlock) {
+  const Listing l = read_listing(
+      "EIGENVALUES\n-5.257933E+01 -6.870713E+01\n\nDYNALIST INTERIM REPORT\n\n"
+      "-5.257933E+01 6.870713E+01\n");
+  ASSERT_EQ(l.results.size(), 1u);
+  EXPECT_EQ(l.results[0].eigenvalues.size(), 2u);
+}
+
+TEST(ListingReader, LowerCaseTranscription) {
+  const Listing l = read_listing(
+      "eigenvalues\n-5.257933e+01 -6.870713e+01\ntransformed eigenvector for root "
+      "-5.2579332e+01 -6.8707127e+01\nreal imaginary\n7.3566261e-01 -2.9197367e-01\n");
+  ASSERT_EQ(l.results.size(), 1u);
+  ASSERT_EQ(l.results[0].eigenvalues.size(), 1u);
+  EXPECT_DOUBLE_EQ(l.results[0].eigenvalues[0].real.value, -52.57933);
+  ASSERT_EQ(l.results[0].vectors.size(), 1u);
+  EXPECT_EQ(l.results[0].vectors[0].entries.size(), 1u);
+}
+
 TEST(ListingReader, NothingRecognisable) {
   EXPECT_TRUE(read_listing("").empty());
   EXPECT_TRUE(read_listing(" $START NTYPE=4,$END\n1.0 2.0 3.0\n").empty());
