@@ -135,17 +135,8 @@ void compare_components(Comparer& c, const Listing& archive, const Listing& reru
     const ComponentBlock& a = archive.components[k];
     // The rerun component that most of its numbers agree with; on a tie, the first one
     // left in order.
-    std::optional<std::size_t> j;
-    int best = -1;
-    for (std::size_t q = 0; q < rerun.components.size(); ++q) {
-      if (used[q]) continue;
-      const int score = agreement(a, rerun.components[q], c.rtol());
-      if (score > best) {
-        best = score;
-        j = q;
-      }
-    }
-    if (j) used[*j] = true;
+    const std::optional<std::size_t> j = best_unused(
+        used, [&](std::size_t q) { return agreement(a, rerun.components[q], c.rtol()); });
     const ComponentBlock& r = j ? rerun.components[*j] : none;
     const std::string name = a.name        ? a.name->read_as
                              : j && r.name ? r.name->read_as

@@ -156,7 +156,11 @@ class ResultsComparer {
         near.emplace_back(
             a.root && r_.vectors[j].root ? distance(z(*a.root), z(*r_.vectors[j].root)) : 0.0, j);
       std::stable_sort(near.begin(), near.end());
-      if (a.root && near.size() > kCandidates) near.resize(kCandidates);
+      if (a.root && near.size() > kCandidates) {  // the nearest few, and all as near as the last
+        std::size_t keep = kCandidates;
+        while (keep < near.size() && near[keep].first <= near[kCandidates - 1].first) ++keep;
+        near.resize(keep);
+      }
       for (const auto& [d, j] : near) all.push_back({cost(a, r_.vectors[j]), i, j});
     }
     std::stable_sort(all.begin(), all.end(),
@@ -307,17 +311,8 @@ void compare_results(Comparer& c, const Listing& archive, const Listing& rerun) 
   std::vector<bool> used(rerun.results.size(), false);
   for (std::size_t k = 0; k < archive.results.size(); ++k) {
     const ResultsBlock& a = archive.results[k];
-    std::optional<std::size_t> best;
-    int best_score = -1;
-    for (std::size_t j = 0; j < rerun.results.size(); ++j) {
-      if (used[j]) continue;
-      const int s = score(a, rerun.results[j]);
-      if (s > best_score) {
-        best_score = s;
-        best = j;
-      }
-    }
-    if (best) used[*best] = true;
+    const std::optional<std::size_t> best =
+        best_unused(used, [&](std::size_t j) { return score(a, rerun.results[j]); });
     const std::string suffix =
         several ? " (results " + std::to_string(best ? *best + 1 : k + 1) + ")" : "";
     ResultsComparer(c, a, best ? rerun.results[*best] : none, suffix).run();

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -55,6 +56,24 @@ class Comparer {
   std::map<const Number*, std::string> where_;  // every archive number compared
   std::vector<const Number*> different_;        // out_.differences' archive numbers
 };
+
+// The unused candidate (0..n-1) with the highest score, the first on a tie, marked used;
+// nothing if none is left.
+template <class Score>
+std::optional<std::size_t> best_unused(std::vector<bool>& used, Score score) {
+  std::optional<std::size_t> best;
+  int best_score = -1;
+  for (std::size_t q = 0; q < used.size(); ++q) {
+    if (used[q]) continue;
+    const int s = score(q);
+    if (s > best_score) {
+      best_score = s;
+      best = q;
+    }
+  }
+  if (best) used[*best] = true;
+  return best;
+}
 
 // Indices of an alignment of two sequences: (i, j), (i, -1) archive only, (-1, j) rerun only.
 std::vector<std::pair<int, int>> align(const std::vector<Number>& a, const std::vector<Number>& b,

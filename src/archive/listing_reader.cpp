@@ -144,6 +144,8 @@ enum class Part {
 };
 
 class Reader {
+  enum class Family { none, component, synthesis, results };
+
  public:
   explicit Reader(std::string_view text) { words_ = words_of(text, out_.lines); }
 
@@ -245,30 +247,38 @@ class Reader {
     return t && t->size() <= 6 && (*t)[0] != '-';
   }
 
-  Matrix& matrix() {
-    if (matrix_is_g_) return synthesis().g;
-    switch (matrix_kind_) {
+  static Matrix& matrix_of(ComponentBlock& c, Heading kind) {
+    switch (kind) {
       case Heading::amass:
-        return component().amass;
+        return c.amass;
       case Heading::damp:
-        return component().damp;
+        return c.damp;
       case Heading::stiff:
-        return component().stiff;
+        return c.stiff;
       default:
-        return component().phi;
+        return c.phi;
     }
   }
+  Matrix& matrix() { return matrix_is_g_ ? synthesis().g : matrix_of(component(), matrix_kind_); }
 
-  // Open a component (or synthesis) block unless the current one lacks this part.
-  void need_component(bool has_part) {
-    if (out_.components.empty() || has_part || last_started_ != Family::component)
-      out_.components.push_back({});
-    last_started_ = Family::component;
+  // The block a heading's part goes into: the current one of its family, unless that one
+  // has the part already (or another family's heading came since): then a new one.
+  template <class Block, class HasPart>
+  Block& block_for(std::vector<Block>& blocks, Family family, HasPart has_part, int line) {
+    if (blocks.empty() || last_started_ != family || has_part(blocks.back())) blocks.push_back({});
+    last_started_ = family;
+    if (blocks.back().line == 0) blocks.back().line = line;
+    return blocks.back();
   }
-  void need_synthesis(bool has_part) {
-    if (out_.syntheses.empty() || has_part || last_started_ != Family::synthesis)
-      out_.syntheses.push_back({});
-    last_started_ = Family::synthesis;
+  static bool always(const auto&) { return true; }
+
+  void start_list(std::optional<std::vector<Number>>& list, long long limit,
+                  NumberText::Form form) {
+    list.emplace();
+    list_ = &*list;
+    list_limit_ = limit;
+    list_form_ = form;
+    part_ = limit == 0 ? Part::none : Part::list;
   }
 
   void start(Heading kind, int line) {
@@ -276,26 +286,26 @@ class Reader {
     part_ = Part::none;
     suspended_ = Part::none;
     count_ = nullptr;
+    using F = NumberText::Form;
     switch (kind) {
       case Heading::component:
-        out_.components.push_back({});
-        last_started_ = Family::component;
-        component().line = line;
+        block_for(out_.components, Family::component, always<ComponentBlock>, line);
         part_ = Part::component_name;
         break;
       case Heading::nj:
       case Heading::ncon:
       case Heading::nrigs:
       case Heading::nfree: {
-        auto field = [&](ComponentBlock& c) -> std::optional<Number>& {
+        auto field = [kind](ComponentBlock& c) -> std::optional<Number>& {
           return kind == Heading::nj      ? c.nj
                  : kind == Heading::ncon  ? c.ncon
                  : kind == Heading::nrigs ? c.nrigs
                                           : c.nfree;
         };
-        need_component(!out_.components.empty() && field(component()).has_value());
-        if (component().line == 0) component().line = line;
-        count_ = &field(component());
+        ComponentBlock& c = block_for(
+            out_.components, Family::component,
+            [&](ComponentBlock& b) { return field(b).has_value(); }, line);
+        count_ = &field(c);
         part_ = Part::count;
         break;
       }
@@ -305,81 +315,75 @@ class Reader {
       case Heading::phi: {
         matrix_is_g_ = false;
         matrix_kind_ = kind;
-        need_component(!out_.components.empty() && matrix().present);
-        if (component().line == 0) component().line = line;
-        matrix().present = true;
-        matrix().line = line;
+        Matrix& m =
+            matrix_of(block_for(
+                          out_.components, Family::component,
+                          [&](ComponentBlock& b) { return matrix_of(b, kind).present; }, line),
+                      kind);
+        m.present = true;
+        m.line = line;
         part_ = Part::matrix;
         break;
       }
-      case Heading::free_coordinates:
-        need_component(!out_.components.empty() && component().free_coordinates.has_value());
-        if (component().line == 0) component().line = line;
-        component().free_coordinates.emplace();
-        list_ = &*component().free_coordinates;
-        list_limit_ = known(component().nfree);
-        list_form_ = NumberText::Form::integer;
-        part_ = list_limit_ == 0 ? Part::none : Part::list;
+      case Heading::free_coordinates: {
+        ComponentBlock& c = block_for(
+            out_.components, Family::component,
+            [](ComponentBlock& b) { return b.free_coordinates.has_value(); }, line);
+        start_list(c.free_coordinates, known(c.nfree), F::integer);
         break;
+      }
       case Heading::synthesis:
-        out_.syntheses.push_back({});
-        last_started_ = Family::synthesis;
-        synthesis().line = line;
+        block_for(out_.syntheses, Family::synthesis, always<SynthesisBlock>, line);
         break;
       case Heading::ncomp:
       case Heading::nrowg: {
-        need_synthesis(!out_.syntheses.empty() &&
-                       (kind == Heading::ncomp ? synthesis().ncomp : synthesis().nrowg));
-        if (synthesis().line == 0) synthesis().line = line;
-        count_ = kind == Heading::ncomp ? &synthesis().ncomp : &synthesis().nrowg;
+        const bool ncomp = kind == Heading::ncomp;
+        SynthesisBlock& syn = block_for(
+            out_.syntheses, Family::synthesis,
+            [&](SynthesisBlock& b) { return (ncomp ? b.ncomp : b.nrowg).has_value(); }, line);
+        count_ = ncomp ? &syn.ncomp : &syn.nrowg;
         part_ = Part::count;
         break;
       }
-      case Heading::prenam:
-        need_synthesis(!out_.syntheses.empty() && synthesis().prenam.has_value());
-        if (synthesis().line == 0) synthesis().line = line;
-        synthesis().prenam.emplace();
-        list_ = &*synthesis().prenam;
-        list_limit_ = known(synthesis().ncomp);
-        list_form_ = NumberText::Form::fixed;
-        part_ = Part::list;
+      case Heading::prenam: {
+        SynthesisBlock& syn = block_for(
+            out_.syntheses, Family::synthesis,
+            [](SynthesisBlock& b) { return b.prenam.has_value(); }, line);
+        start_list(syn.prenam, known(syn.ncomp), F::fixed);
         break;
-      case Heading::g:
+      }
+      case Heading::g: {
         matrix_is_g_ = true;
-        need_synthesis(!out_.syntheses.empty() && synthesis().g.present);
-        if (synthesis().line == 0) synthesis().line = line;
-        synthesis().g.present = true;
-        synthesis().g.line = line;
+        SynthesisBlock& syn = block_for(
+            out_.syntheses, Family::synthesis, [](SynthesisBlock& b) { return b.g.present; }, line);
+        syn.g.present = true;
+        syn.g.line = line;
         part_ = Part::matrix;
         break;
-      case Heading::iarang:
-        need_synthesis(!out_.syntheses.empty() && synthesis().iarang.has_value());
-        if (synthesis().line == 0) synthesis().line = line;
-        synthesis().iarang.emplace();
-        list_ = &*synthesis().iarang;
-        list_limit_ =
-            synthesis().g.present ? static_cast<long long>(synthesis().g.rows.size()) : -1;
-        if (list_limit_ == 0) list_limit_ = -1;
-        list_form_ = NumberText::Form::integer;
-        part_ = Part::list;
+      }
+      case Heading::iarang: {
+        SynthesisBlock& syn = block_for(
+            out_.syntheses, Family::synthesis,
+            [](SynthesisBlock& b) { return b.iarang.has_value(); }, line);
+        // As many as G has columns, when G was read (a scan of IARANG alone: any number).
+        const auto columns = static_cast<long long>(syn.g.rows.size());
+        start_list(syn.iarang, columns > 0 ? columns : -1, F::integer);
         break;
-      case Heading::eigenvalues:
-        out_.results.push_back({});
-        last_started_ = Family::results;
-        results().line = line;
-        results().has_eigenvalues = true;
+      }
+      case Heading::eigenvalues: {
+        ResultsBlock& r = block_for(out_.results, Family::results, always<ResultsBlock>, line);
+        r.has_eigenvalues = true;
         part_ = Part::eigenvalues;
         break;
-      case Heading::eigenvector:
-        if (out_.results.empty() || last_started_ != Family::results) {
-          out_.results.push_back({});
-          results().line = line;
-        }
-        last_started_ = Family::results;
-        results().vectors.push_back({});
-        results().vectors.back().line = line;
+      }
+      case Heading::eigenvector: {
+        ResultsBlock& r = block_for(
+            out_.results, Family::results, [](ResultsBlock&) { return false; }, line);
+        r.vectors.push_back({});
+        r.vectors.back().line = line;
         part_ = Part::vector_root;
         break;
+      }
       case Heading::other:
         last_started_ = Family::none;
         break;
@@ -505,8 +509,6 @@ class Reader {
     std::erase_if(out_.results,
                   [](const ResultsBlock& r) { return r.eigenvalues.empty() && r.vectors.empty(); });
   }
-
-  enum class Family { none, component, synthesis, results };
 
   std::vector<Word> words_;
   Listing out_;

@@ -16,8 +16,7 @@ using namespace testing;
 // The rerun: the program's listing of legacy/tvs14.deck (golden/regression, byte for byte
 // what `dynalist run --reproducible` prints, the regression tests check).
 const std::string& tvs14() {
-  static const std::string text = repo_file("golden/regression/tvs14.lst");
-  return text;
+  return cached_repo_file("golden/regression/tvs14.lst");
 }
 const Listing& rerun() {
   static const Listing l = read_listing(tvs14());

@@ -18,8 +18,7 @@ namespace {
 using namespace testing;
 
 const std::string& table8() {
-  static const std::string text = repo_file("legacy/table8-two-axle.deck");
-  return text;
+  return cached_repo_file("legacy/table8-two-axle.deck");
 }
 
 FixResult fix(const std::string& bytes, card::ReadOptions o = {}) {
@@ -162,6 +161,20 @@ TEST(DeckFix, AmbiguousNamesAreNotGuessed) {
   for (const auto& d : r.diagnostics)
     named_both = named_both || d.hint == "did you mean ISYMC or ISYMK?";
   EXPECT_TRUE(named_both);
+}
+
+TEST(DeckFix, ARepairThatInsertsMovesOnlyTheRestOfItsCard) {
+  // NCN is one letter short of NCON; $COMPOS one letter long of $COMPO.
+  const FixResult r =
+      fix(" T\n $START NTYPE=1,NEWTAP=0,$\n $COMPOS\n COMNAM=1.,NJ=1,NCN=0,NRIGS=1,"
+          "AMASS(1,1)=1.,PHI(1,1)=1,$\n $START NTYPE=4,$END\n");
+  EXPECT_TRUE(r.clean);
+  EXPECT_EQ(r.bytes,
+            " T\n $START NTYPE=1,NEWTAP=0,$\n $COMPO\n COMNAM=1.,NJ=1,NCON=0,NRIGS=1,"
+            "AMASS(1,1)=1.,PHI(1,1)=1,$\n $START NTYPE=4,$END\n");
+  ASSERT_EQ(r.applied.size(), 2u);
+  EXPECT_EQ(r.applied[0].old_text, "COMPOS");
+  EXPECT_EQ(r.applied[1].new_text, "NCON");
 }
 
 TEST(DeckFix, ACleanDeckIsLeftAsItIs) {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <fstream>
+#include <map>
 #include <random>
 #include <sstream>
 #include <string>
@@ -19,6 +20,14 @@ inline std::string repo_file(const std::string& relative) {
   std::ostringstream ss;
   ss << in.rdbuf();
   return ss.str();
+}
+
+// The same, read once for the whole test program.
+inline const std::string& cached_repo_file(const std::string& relative) {
+  static std::map<std::string, std::string> files;
+  auto it = files.find(relative);
+  if (it == files.end()) it = files.emplace(relative, repo_file(relative)).first;
+  return it->second;
 }
 
 inline std::vector<std::string> split_lines(const std::string& text) {

@@ -3,33 +3,13 @@
 // goes on as if the card were repaired; and the repairs of namelist/repair.hpp on their own.
 #include <gtest/gtest.h>
 
-#include "card/reader.hpp"
-#include "namelist/parse.hpp"
 #include "namelist/repair.hpp"
+#include "parsed.hpp"
 
 namespace dynalist::namelist {
 namespace {
 
-struct Parsed {
-  diag::Sink sink{1000};
-  card::CardDeck deck;
-  Input input;
-  explicit Parsed(const std::vector<std::string>& cards) {
-    std::string bytes;
-    for (const auto& c : cards) bytes += c + "\n";
-    card::ReadOptions o;
-    o.charset = card::Charset::c029;
-    deck = card::read_cards("h.deck", bytes, o, sink);
-    card::Reporter report(sink, &deck);
-    input = parse(deck, report);
-  }
-  std::vector<diag::Diagnostic> errors() const {
-    std::vector<diag::Diagnostic> out;
-    for (const auto& d : sink.all())
-      if (d.severity == diag::Severity::error) out.push_back(d);
-    return out;
-  }
-};
+using testing::Parsed;
 
 struct Hint {
   const char* what;
@@ -209,7 +189,7 @@ TEST(Hints, ThePrintedFormIsClangs) {
   const Parsed p({" T", " $START NTYPE=1+NEWTAP=0,$"});
   ASSERT_EQ(p.errors().size(), 1u);
   EXPECT_EQ(diag::format(p.errors()[0]),
-            "h.deck:2:16: error: expected ',' or '$' after the values of NTYPE, found "
+            "g.deck:2:16: error: expected ',' or '$' after the values of NTYPE, found "
             "'+NEWTAP=0'; did you mean ','?\n"
             "   $START NTYPE=1+NEWTAP=0,$\n"
             "                 ^\n"
