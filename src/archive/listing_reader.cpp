@@ -109,12 +109,12 @@ std::vector<Word> words_of(std::string_view text, std::vector<std::string>& line
   std::size_t pos = 0;
   int number = 0;
   while (pos < text.size()) {
-    std::size_t end = text.find('\n', pos);
+    // A line ends at LF, CRLF or a lone CR (the line end of old Macintosh text files).
+    std::size_t end = text.find_first_of("\r\n", pos);
     if (end == std::string_view::npos) end = text.size();
     std::string_view raw = text.substr(pos, end - pos);
-    pos = end + 1;
+    pos = end + (text.substr(end, 2) == "\r\n" ? 2 : 1);
     ++number;
-    if (!raw.empty() && raw.back() == '\r') raw.remove_suffix(1);
     lines.emplace_back(raw);
     std::vector<std::string> words = split_words(without_markup(raw));
     if (words.empty() || is_page_furniture(words)) continue;

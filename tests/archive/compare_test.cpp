@@ -35,6 +35,12 @@ int line_of(const std::string& text, const std::string& needle, int k = 1) {
   return 0;
 }
 
+std::string with_line_ends(const std::string& text, const std::string& end) {
+  std::string t;
+  for (const auto& l : split_lines(text)) t += l + end;
+  return t;
+}
+
 std::string replaced(std::string text, const std::string& from, const std::string& to) {
   const std::size_t at = text.find(from);
   EXPECT_NE(at, std::string::npos) << from;
@@ -98,12 +104,8 @@ TEST(Compare, SimulatedScansOfTheListingReadAsIt) {
       {"tabs", respace(tvs14(), "\t")},
       {"page headers", with_page_furniture(tvs14(), 37)},
       {"all at once", with_page_furniture(respace(strip_carriage_control(tvs14()), "\t"), 23)},
-      {"CRLF",
-       [] {
-         std::string t;
-         for (const auto& l : split_lines(tvs14())) t += l + "\r\n";
-         return t;
-       }()},
+      {"CRLF", with_line_ends(tvs14(), "\r\n")},
+      {"CR", with_line_ends(tvs14(), "\r")},
   };
   for (const auto& [what, text] : scans) {
     SCOPED_TRACE(what);
