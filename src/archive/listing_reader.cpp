@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cctype>
 #include <optional>
+#include <set>
 
 #include "archive/headings.hpp"
 #include "archive/number_text.hpp"
@@ -186,6 +187,7 @@ class Reader {
       }
     }
     flush_pairs(0);
+    split_rows();
     drop_empty();
     return std::move(out_);
   }
@@ -397,12 +399,47 @@ class Reader {
   }
 
   // How many values a row of the current matrix holds, if the archive says (-1 if not).
-  long long row_length() {
-    if (matrix_is_g_) return known(synthesis().nrowg);
-    const ComponentBlock& c = component();
-    if (matrix_kind_ != Heading::phi) return known(c.nj);
-    if (!c.ncon || !c.nrigs || !c.nfree) return -1;
-    return known(c.ncon) + known(c.nrigs) + known(c.nfree);
+  // Rows whose ROW (COLUMN) lines the scan lost ran into the row before: a row of about
+  // two rows' values or more, with no row after it numbered, is cut into rows of the length
+  // the archive printed (NJ; NCON+NRIGS+NFREE for PHI; NROWG for G). A row with a value or
+  // two too many and its successor there keeps them: the comparison aligns it.
+  static void split_run_together_rows(Matrix& m, long long length) {
+    if (length <= 0) return;
+    std::set<int> numbers;
+    for (const Row& r : m.rows) numbers.insert(r.number);
+    std::vector<Row> out;
+    for (Row& r : m.rows) {
+      const auto size = static_cast<long long>(r.values.size());
+      if (size <= length || size < length + (length + 1) / 2 || numbers.count(r.number + 1)) {
+        out.push_back(std::move(r));
+        continue;
+      }
+      int number = r.number;
+      for (std::size_t k = 0; k < r.values.size();) {
+        Row piece{number, r.values[k].line, {}};
+        const bool last = numbers.count(number + 1) > 0;  // the rest stays with this one
+        const std::size_t end =
+            last ? r.values.size()
+                 : std::min(r.values.size(), k + static_cast<std::size_t>(length));
+        piece.values.assign(
+            std::make_move_iterator(r.values.begin() + static_cast<std::ptrdiff_t>(k)),
+            std::make_move_iterator(r.values.begin() + static_cast<std::ptrdiff_t>(end)));
+        if (k == 0) piece.line = r.line;
+        out.push_back(std::move(piece));
+        k = end;
+        numbers.insert(++number);
+      }
+    }
+    m.rows = std::move(out);
+  }
+
+  void split_rows() {
+    for (ComponentBlock& c : out_.components) {
+      for (Matrix* m : {&c.amass, &c.damp, &c.stiff}) split_run_together_rows(*m, known(c.nj));
+      if (c.ncon && c.nrigs && c.nfree)
+        split_run_together_rows(c.phi, known(c.ncon) + known(c.nrigs) + known(c.nfree));
+    }
+    for (SynthesisBlock& syn : out_.syntheses) split_run_together_rows(syn.g, known(syn.nrowg));
   }
 
   static Number as_number(NumberText&& n, int line) {
@@ -427,14 +464,7 @@ class Reader {
       case Part::matrix: {
         if (n.form == F::integer) return;  // a page number, a lost ROW's number
         Matrix& m = matrix();
-        const long long length = row_length();
-        if (m.rows.empty() ||
-            (length > 0 && static_cast<long long>(m.rows.back().values.size()) >= length)) {
-          Row r;
-          r.number = m.rows.empty() ? 1 : m.rows.back().number + 1;
-          r.line = line;
-          m.rows.push_back(std::move(r));
-        }
+        if (m.rows.empty()) m.rows.push_back({1, line, {}});  // the scan lost ROW 1
         m.rows.back().values.push_back(as_number(std::move(n), line));
         return;
       }

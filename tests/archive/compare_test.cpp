@@ -217,6 +217,34 @@ TEST(Compare, ALostValueIsMissingNotAShift) {
   EXPECT_EQ(c.missing[0], "STIFF of component 1.00, row 3: 1 of 8 values");
 }
 
+TEST(Compare, AValueAddedIsADifferenceNotAShift) {
+  // STIFF row 2 with a value put in after its fourth: the rows after it stay in place.
+  const std::string text = replaced(tvs14(), "          0.-3.00000E+07          0.",
+                                    "          0.-3.00000E+07 9.90000E+00          0.");
+  const Comparison c = against_rerun(text);
+  ASSERT_EQ(c.differences.size(), 1u);
+  EXPECT_EQ(c.differences[0].archive.text, "9.90000E+00");
+  EXPECT_FALSE(c.differences[0].rerun);
+  EXPECT_EQ(c.differences[0].where,
+            "STIFF of component 1.00, row 2, column 5 (the rerun has no such value)");
+}
+
+TEST(Compare, RowsWhoseRowLinesWereLostAreCutByNj) {
+  // The truck's AMASS without its ROW lines 3-8: rows 2-8 run together.
+  std::vector<std::string> lines = split_lines(tvs14());
+  const auto from =
+      std::find(lines.begin(), lines.end(), "0THE MASS MATRIX (AMASS) LISTED BY ROWS.");
+  ASSERT_NE(from, lines.end());
+  for (int row = 3; row <= 8; ++row) {
+    const auto it = std::find(from, lines.end(), "0ROW    " + std::to_string(row));
+    ASSERT_NE(it, lines.end());
+    lines.erase(it);
+  }
+  const Comparison c = against_rerun(join_lines(lines));
+  EXPECT_EQ(c.total().different, 0);
+  EXPECT_TRUE(c.missing.empty());
+}
+
 TEST(Compare, ToleranceIsRelative) {
   Number a{"1.0000000E+00", "1.0000000E+00", 1.0, 1};
   Number b{"1.0000009E+00", "1.0000009E+00", 1.0000009, 1};

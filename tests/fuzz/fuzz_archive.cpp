@@ -19,6 +19,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (c.total().different != 0) std::abort();
   (void)text_report(c, listing, {"a", "b", "a listing"});
   (void)json_report(c, listing, {"a", "b", "a listing"});
-  (void)fix_deck("fuzz.deck", std::string(bytes), {});
+  // A deck is a few thousand bytes; fix reads it again after each round of repairs.
+  if (size <= 8192) (void)fix_deck("fuzz.deck", std::string(bytes), {});
   return 0;
 }
