@@ -87,19 +87,32 @@ std::vector<std::string> split_words(std::string_view line) {
   return out;
 }
 
-// A page number ("- 12 -", "12", "Page 12") or a running header ("Table 4 (Continued)").
-bool is_page_furniture(const std::vector<std::string>& words) {
-  if (words.empty()) return false;
-  for (const std::string& w : words) {
-    std::string letters;
-    for (char c : upper(w))
-      if (c >= 'A' && c <= 'Z') letters.push_back(c);
-    if (letters == "TABLE" || letters == "CONTINUED" || letters == "PAGE") return true;
+// Page furniture off a line: a page number line ("- 12 -") goes whole; the words of a
+// running header or a caption (TABLE 4, PAGE 12, (CONTINUED)) go, and what remains is read
+// ("## Table 9. Eigenvalues" is the EIGENVALUES heading; "Table 4 (Continued)" nothing).
+void drop_page_furniture(std::vector<std::string>& words) {
+  if (words.size() == 3 && ascii_lookalikes(words[0]) == "-" && ascii_lookalikes(words[2]) == "-" &&
+      std::all_of(words[1].begin(), words[1].end(),
+                  [](char c) { return std::isdigit(static_cast<unsigned char>(c)); })) {
+    words.clear();
+    return;
   }
-  if (words.size() == 3 && ascii_lookalikes(words[0]) == "-" && ascii_lookalikes(words[2]) == "-")
-    return std::all_of(words[1].begin(), words[1].end(),
-                       [](char c) { return std::isdigit(static_cast<unsigned char>(c)); });
-  return false;
+  std::vector<std::string> kept;
+  for (std::size_t k = 0; k < words.size(); ++k) {
+    std::string letters;
+    for (char c : upper(words[k]))
+      if (c >= 'A' && c <= 'Z') letters.push_back(c);
+    if (letters == "CONTINUED") continue;
+    if (letters == "TABLE" || letters == "PAGE") {
+      // and its number: "9.", "4", "42:"
+      if (k + 1 < words.size() && std::isdigit(static_cast<unsigned char>(words[k + 1][0])) &&
+          words[k + 1].find_first_not_of("0123456789.:,") == std::string::npos)
+        ++k;
+      continue;
+    }
+    kept.push_back(std::move(words[k]));
+  }
+  words = std::move(kept);
 }
 
 // The words of the file, line by line, with the carriage control taken off: a '0', '1' or
@@ -118,7 +131,8 @@ std::vector<Word> words_of(std::string_view text, std::vector<std::string>& line
     ++number;
     lines.emplace_back(raw);
     std::vector<std::string> words = split_words(without_markup(raw));
-    if (words.empty() || is_page_furniture(words)) continue;
+    drop_page_furniture(words);
+    if (words.empty()) continue;
     std::string& first = words[0];
     const bool control = first.size() == 1 && (first == "0" || first == "1" || first == "+");
     if (control && words.size() > 1 && has_letter(words[1]) && !read_numbers(words[1])) {
@@ -232,8 +246,9 @@ class Reader {
       matrix().rows.push_back(std::move(r));
       return 2;
     }
-    if ((part_ == Part::vector_entries || part_ == Part::vector_root) && l == "REAL" &&
-        i + 1 < words_.size() &&
+    if ((part_ == Part::vector_entries || part_ == Part::vector_root ||
+         part_ == Part::eigenvalues) &&
+        l == "REAL" && i + 1 < words_.size() &&
         prefix_distance("IMAGINARY", heading_letters(words_[i + 1].text), 2))
       return 2;
     return 0;

@@ -183,6 +183,19 @@ TEST(ListingReader, LowerCaseTranscription) {
   EXPECT_EQ(l.results[0].vectors[0].entries.size(), 1u);
 }
 
+TEST(ListingReader, AMarkdownTranscriptionWithACaption) {
+  const Listing l = read_listing(
+      "## Table 9. Eigenvalues\n\n| Real | Imaginary |\n|---|---|\n"
+      "| -5.257933E+01 | -6.870713E+01 |\n| -5.257933E+01 | 6.870713E+01 |\n\nPage 42\n\n"
+      "TRANSFORMED EIGENVECTOR FOR ROOT\n-5.2579332E+01\n-6.8707127E+01\nREAL IMAGINARY\n"
+      "7.3566261E-01 -2.9197367E-01\n");
+  ASSERT_EQ(l.results.size(), 1u);
+  EXPECT_EQ(l.results[0].eigenvalues.size(), 2u);
+  ASSERT_EQ(l.results[0].vectors.size(), 1u);
+  EXPECT_TRUE(l.results[0].vectors[0].root);
+  EXPECT_EQ(l.results[0].vectors[0].entries.size(), 1u);
+}
+
 TEST(ListingReader, NothingRecognisable) {
   EXPECT_TRUE(read_listing("").empty());
   EXPECT_TRUE(read_listing(" $START NTYPE=4,$END\n1.0 2.0 3.0\n").empty());
