@@ -31,6 +31,7 @@ dynalist_test_dir(json dynalist_json)
 dynalist_test_dir(hunt dynalist_hunt dynalist_test_support)
 dynalist_test_dir(cli dynalist_cli)
 dynalist_test_dir(faults dynalist_cli dynalist_test_support nlohmann_json::nlohmann_json)
+dynalist_test_dir(archive dynalist_archive nlohmann_json::nlohmann_json)
 
 if(NOT DYNALIST_PYTHON)
   message(FATAL_ERROR "The test suite needs python3 (Debian's /usr/bin/python3 with "
