@@ -17,6 +17,7 @@ function(dynalist_test_dir dir)
 endfunction()
 
 dynalist_test_dir(io dynalist_io)
+dynalist_test_dir(diag dynalist_diag)
 dynalist_test_dir(card dynalist_card)
 dynalist_test_dir(namelist dynalist_namelist)
 dynalist_test_dir(deck dynalist_deck)

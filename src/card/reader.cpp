@@ -224,11 +224,14 @@ class Reader {
     Charset chosen = options_.charset;
     if (chosen == Charset::auto_detect) {
       chosen = detect_charset(hashes, equals);
-      report_.note(at(0), std::string("character set: ") + charset_name(chosen) +
-                              (chosen == Charset::c026
-                                   ? " (auto: the DYNALIST cards have '#' and no '=', an 026 "
-                                     "deck read as 029 text)"
-                                   : " (auto: the DYNALIST cards read as 029 text)"));
+      if (chosen == Charset::c026) {
+        report_.note(at(0), std::string("character set: ") + charset_name(chosen) +
+                                " (auto: the DYNALIST cards have '#' and no '=', an 026 deck "
+                                "read as 029 text)");
+      } else {  // the usual case: said only when asked (--verbose)
+        report_.remark(at(0), std::string("character set: ") + charset_name(chosen) +
+                                  " (auto: the DYNALIST cards read as 029 text)");
+      }
     } else if (chosen == Charset::c029 && detect_charset(hashes, equals) == Charset::c026) {
       report_.warning(at(0),
                       "the DYNALIST cards have '#' and no '=': the deck looks punched on "

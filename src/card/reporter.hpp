@@ -24,6 +24,10 @@ class Reporter {
   void note(diag::SourceRef where, std::string message) {
     report(diag::Severity::note, std::move(where), std::move(message));
   }
+  // Routine information, printed with --verbose only (diag::Sink::remark).
+  void remark(diag::SourceRef where, std::string message) {
+    if (!sink_.quiet()) note(std::move(where), std::move(message));
+  }
 
   diag::Sink& sink() { return sink_; }
   const CardDeck* deck() const { return deck_; }

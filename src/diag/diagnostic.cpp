@@ -1,21 +1,106 @@
 #include "diag/diagnostic.hpp"
 
+#include <cstdint>
 #include <ostream>
 
 namespace dynalist::diag {
 
-void Sink::report(Severity s, SourceRef where, std::string message, std::string card_image) {
-  if (s == Severity::error) {
-    if (errors_ >= limit_) {
-      throw InputError("too many errors (" + std::to_string(limit_) + "); stopped");
+namespace {
+
+// What makes two warnings "alike": their message with every run of digits taken as one.
+std::string warning_kind(const std::string& message) {
+  std::string kind;
+  kind.reserve(message.size());
+  for (std::size_t i = 0; i < message.size(); ++i) {
+    const bool digit = message[i] >= '0' && message[i] <= '9';
+    if (!digit) {
+      kind += message[i];
+    } else if (i == 0 || !(message[i - 1] >= '0' && message[i - 1] <= '9')) {
+      kind += '#';
     }
-    ++errors_;
   }
+  return kind;
+}
+
+std::string more_warnings(std::size_t n, const std::string& how) {
+  return "and " + std::to_string(n) + " more warning" + (n == 1 ? "" : "s") + how;
+}
+
+}  // namespace
+
+void Sink::report(Severity s, SourceRef where, std::string message, std::string card_image) {
+  if (limit_reached()) {
+    if (s == Severity::error) ++errors_;
+    return;
+  }
+  if (s == Severity::warning) {
+    WarningKind& kind = warning_kinds_[warning_kind(message)];
+    if (kind.kept >= kWarningsOfAKind) {
+      hide_warning(kind);
+      return;
+    }
+    if (warnings_kept_ >= limit_) {
+      ++warnings_hidden_;
+      notes_stale_ = true;
+      if (hidden_note_ == SIZE_MAX) {
+        hidden_note_ = items_.size();
+        items_.push_back({Severity::note, {where.file, 0, 0, {}}, {}, {}});
+      }
+      return;
+    }
+    ++kind.kept;
+    ++warnings_kept_;
+    kind.last_kept = items_.size();
+  }
+  if (s == Severity::error) ++errors_;
   items_.push_back({s, std::move(where), std::move(message), std::move(card_image)});
   if (s == Severity::error && errors_ == limit_) {
-    items_.push_back({Severity::note, items_.back().where,
-                      "stopping after " + std::to_string(limit_) + " errors", {}});
-    throw InputError("too many errors (" + std::to_string(limit_) + "); stopped");
+    items_.push_back({Severity::note,
+                      items_.back().where,
+                      "stopping after " + std::to_string(limit_) + " errors",
+                      {}});
+  }
+}
+
+// The note goes right after the last warning of its kind that was kept, so that "like this"
+// reads as meant. Its count is written when the diagnostics are read (all()).
+void Sink::hide_warning(WarningKind& kind) {
+  ++kind.hidden;
+  notes_stale_ = true;
+  if (kind.note != SIZE_MAX) return;
+  const std::size_t at = kind.last_kept + 1;
+  insert_item(at, {Severity::note, {items_[kind.last_kept].where.file, 0, 0, {}}, {}, {}});
+  kind.note = at;
+}
+
+const std::vector<Diagnostic>& Sink::all() const {
+  if (notes_stale_) {
+    for (const auto& entry : warning_kinds_) {
+      const WarningKind& kind = entry.second;
+      if (kind.note == SIZE_MAX) continue;
+      items_[kind.note].message =
+          more_warnings(kind.hidden, " like this one (at most " + std::to_string(kWarningsOfAKind) +
+                                         " of a kind are shown)");
+    }
+    if (hidden_note_ != SIZE_MAX) {
+      items_[hidden_note_].message =
+          more_warnings(warnings_hidden_, " (at most " + std::to_string(limit_) + " are shown)");
+    }
+    notes_stale_ = false;
+  }
+  return items_;
+}
+
+void Sink::insert_item(std::size_t at, Diagnostic d) {
+  items_.insert(items_.begin() + static_cast<std::ptrdiff_t>(at), std::move(d));
+  // Every index kept at or after `at` moves one on.
+  const auto shift = [at](std::size_t& index) {
+    if (index != SIZE_MAX && index >= at) ++index;
+  };
+  shift(hidden_note_);
+  for (auto& entry : warning_kinds_) {
+    shift(entry.second.note);
+    shift(entry.second.last_kept);
   }
 }
 
@@ -25,9 +110,12 @@ void Sink::throw_if_errors() const {
 
 static const char* severity_name(Severity s) {
   switch (s) {
-    case Severity::note: return "note";
-    case Severity::warning: return "warning";
-    case Severity::error: return "error";
+    case Severity::note:
+      return "note";
+    case Severity::warning:
+      return "warning";
+    case Severity::error:
+      return "error";
   }
   return "error";
 }

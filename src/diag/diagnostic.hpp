@@ -3,7 +3,9 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <iosfwd>
+#include <map>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -34,10 +36,20 @@ struct InputError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Collects diagnostics in order. After `limit` errors it stops accepting errors and
-// throws InputError so a hopeless deck does not print thousands of lines.
+// Collects diagnostics in order, within limits, so that a hopeless deck does not print thousands
+// of lines:
+// - after `limit` errors the sink is full: it says so in a note ("stopping after 50 errors")
+//   and from then on keeps nothing more (it still counts the errors). Readers may go on;
+//   whoever decides whether the job runs checks has_errors() or limit_reached().
+// - at most kWarningsOfAKind warnings of one kind (the same message but for its numbers) and
+//   `limit` warnings in all are kept; a note after the last one kept says how many more like
+//   it there were.
+// - a remark (routine information: the character set the auto-detection chose for an 029 deck)
+//   is a note kept only when the sink is not quiet (the command line's --verbose).
 class Sink {
  public:
+  static constexpr std::size_t kWarningsOfAKind = 10;
+
   explicit Sink(std::size_t limit = 50) : limit_(limit) {}
 
   void report(Severity s, SourceRef where, std::string message, std::string card_image = {});
@@ -50,17 +62,44 @@ class Sink {
   void note(SourceRef where, std::string message, std::string card_image = {}) {
     report(Severity::note, std::move(where), std::move(message), std::move(card_image));
   }
+  void remark(SourceRef where, std::string message, std::string card_image = {}) {
+    if (!quiet_) note(std::move(where), std::move(message), std::move(card_image));
+  }
 
+  // Quiet: remarks are dropped (the default keeps them).
+  void set_quiet(bool quiet) { quiet_ = quiet; }
+  bool quiet() const { return quiet_; }
+
+  // Every error reported, kept or not.
   std::size_t error_count() const { return errors_; }
   bool has_errors() const { return errors_ > 0; }
-  const std::vector<Diagnostic>& all() const { return items_; }
+  // The error limit was reached: nothing more is kept.
+  bool limit_reached() const { return errors_ >= limit_; }
+  const std::vector<Diagnostic>& all() const;
   // Throws InputError if any error was reported.
   void throw_if_errors() const;
 
  private:
+  // The warnings of one kind: how many were kept, and the note counting those that were not.
+  struct WarningKind {
+    std::size_t kept = 0;
+    std::size_t last_kept = 0;  // index in items_
+    std::size_t hidden = 0;
+    std::size_t note = SIZE_MAX;  // index in items_ of the "and N more" note
+  };
+  void hide_warning(WarningKind& kind);
+  void insert_item(std::size_t at, Diagnostic d);
+
   std::size_t limit_;
   std::size_t errors_ = 0;
-  std::vector<Diagnostic> items_;
+  std::size_t warnings_kept_ = 0;
+  std::size_t warnings_hidden_ = 0;     // beyond `limit` warnings in all
+  std::size_t hidden_note_ = SIZE_MAX;  // index in items_ of their note
+  bool quiet_ = false;
+  std::map<std::string, WarningKind> warning_kinds_;
+  // The "and N more" notes' counts are written into them when all() is read.
+  mutable std::vector<Diagnostic> items_;
+  mutable bool notes_stale_ = false;
 };
 
 // "FILE:CARD:COLUMN: error: message", then the card image and a caret under the column.

@@ -261,19 +261,24 @@ TEST(Grammar, AnyDollarInsideAGroupEndsIt) {
   EXPECT_EQ(p.input.groups[0].last_card, 3);
 }
 
-TEST(Grammar, ErrorLimitStopsTheParse) {
+// The error limit is the sink's state, not an exception: the parse goes on to the end of the
+// deck, the sink keeps the first 50 errors and the note that it stopped, and counts the rest.
+TEST(Grammar, ErrorLimitStopsKeepingNotParsing) {
   std::vector<std::string> cards{" T", " $COMPO"};
   for (int k = 0; k < 80; ++k) cards.push_back(" NJ=4O,");
-  EXPECT_THROW(
-      {
-        diag::Sink sink(50);
-        std::string bytes;
-        for (const auto& c : cards) bytes += c + "\n";
-        card::CardDeck deck = card::read_cards("g", bytes, {}, sink);
-        card::Reporter report(sink, &deck);
-        parse(deck, report);
-      },
-      diag::InputError);
+  diag::Sink sink(50);
+  std::string bytes;
+  for (const auto& c : cards) bytes += c + "\n";
+  card::CardDeck deck = card::read_cards("g", bytes, {}, sink);
+  card::Reporter report(sink, &deck);
+  EXPECT_NO_THROW(parse(deck, report));
+  EXPECT_TRUE(sink.limit_reached());
+  EXPECT_GE(sink.error_count(), 80u);  // every malformed NJ counted, kept or not
+  std::size_t kept = 0;
+  for (const auto& d : sink.all()) kept += d.severity == diag::Severity::error;
+  EXPECT_EQ(kept, 50u);
+  ASSERT_FALSE(sink.all().empty());
+  EXPECT_EQ(sink.all().back().message, "stopping after 50 errors");
 }
 
 }  // namespace
