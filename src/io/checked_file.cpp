@@ -7,28 +7,46 @@
 
 #include <cerrno>
 #include <cstring>
+#include <iostream>
 #include <system_error>
 #include <utility>
 
 namespace dynalist::io {
 
 FileError::FileError(std::filesystem::path path, std::string message)
-    : std::runtime_error(path.string() + ": " + message),
+    : std::runtime_error(
+          (is_standard_output(path) ? std::string("standard output") : path.string()) + ": " +
+          message),
       path_(std::move(path)),
       message_(std::move(message)) {}
 
-CheckedFile::CheckedFile(std::filesystem::path path) : path_(std::move(path)) {
-  fd_ = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd_ < 0) throw FileError(path_, std::string("cannot create: ") + std::strerror(errno));
+bool is_standard_output(const std::filesystem::path& path) {
+  return path == kStandardOutput;
+}
+
+CheckedFile::CheckedFile(std::filesystem::path path)
+    : path_(std::move(path)), standard_output_(is_standard_output(path_)) {
+  if (standard_output_) {
+    std::cout.flush();  // what the program printed through std::cout comes first
+    fd_ = STDOUT_FILENO;
+  } else {
+    fd_ = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    if (fd_ < 0) throw FileError(path_, std::string("cannot create: ") + std::strerror(errno));
+  }
   struct stat st {};
-  regular_ = ::fstat(fd_, &st) == 0 && S_ISREG(st.st_mode);
+  regular_ = !standard_output_ && ::fstat(fd_, &st) == 0 && S_ISREG(st.st_mode);
+  seekable_ = ::lseek(fd_, 0, SEEK_CUR) >= 0;
 }
 
 CheckedFile::~CheckedFile() {
-  if (fd_ >= 0) {
+  if (fd_ >= 0 && !standard_output_) {
     ::close(fd_);
     remove_partial();  // a failed write leaves no short file behind
   }
+}
+
+std::string CheckedFile::name() const {
+  return standard_output_ ? std::string("standard output") : path_.string();
 }
 
 void CheckedFile::write(std::string_view bytes) {
@@ -44,6 +62,10 @@ void CheckedFile::write(std::string_view bytes) {
 }
 
 void CheckedFile::finish() {
+  if (standard_output_) {
+    fd_ = -1;
+    return;
+  }
   if (::fsync(fd_) != 0 && errno != EINVAL) fail("fsync failed");  // EINVAL: /dev/null, a pipe
   const int fd = std::exchange(fd_, -1);
   if (::close(fd) != 0) {

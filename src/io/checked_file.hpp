@@ -1,7 +1,7 @@
 // The one file type every output of dynalist is written through (listings, JSON, CSV, plots,
 // tape temporaries): POSIX calls, so that every failure (a full disk, a file-size limit, a
 // missing directory) has an errno and stops the work with a message, and a file that failed
-// half-way is removed instead of being left behind short.
+// half-way is removed instead of being left behind short. "-" is standard output.
 #pragma once
 
 #include <filesystem>
@@ -24,9 +24,13 @@ class FileError : public std::runtime_error {
   std::string message_;
 };
 
+// The path every dynalist command reads as "standard output" where it writes a file.
+inline constexpr const char* kStandardOutput = "-";
+bool is_standard_output(const std::filesystem::path& path);
+
 class CheckedFile {
  public:
-  // Creates (or truncates) the file. FileError if it cannot be created.
+  // Creates (or truncates) the file; "-" is standard output. FileError if it cannot be created.
   explicit CheckedFile(std::filesystem::path path);
   CheckedFile(const CheckedFile&) = delete;
   CheckedFile& operator=(const CheckedFile&) = delete;
@@ -36,17 +40,27 @@ class CheckedFile {
   // Writes every byte (retrying short writes and EINTR) or throws FileError.
   void write(std::string_view bytes);
   // Flushes to the disk (fsync, where a delayed-allocation file system may report ENOSPC
-  // only now) and closes; FileError on failure, and the file is removed.
+  // only now) and closes; FileError on failure, and the file is removed. Standard output
+  // is neither synced nor closed.
   void finish();
 
   const std::filesystem::path& path() const { return path_; }
+  // "standard output" for "-", else the path.
+  std::string name() const;
+  // The file descriptor, for a process that must write at once (cli/time_limit.hpp).
+  int fd() const { return fd_; }
+  // Whether what was written can be cut back (ftruncate): a regular file or /dev/null, not a
+  // pipe or a terminal.
+  bool seekable() const { return seekable_; }
 
  private:
   [[noreturn]] void fail(const char* what);
   void remove_partial();
   std::filesystem::path path_;
   int fd_ = -1;
+  bool standard_output_ = false;
   bool regular_ = false;  // only a regular file is removed when the write fails
+  bool seekable_ = false;
 };
 
 // The whole text written through a CheckedFile.
