@@ -12,15 +12,20 @@
 
 namespace dynalist::deck {
 
-Run read_deck(const std::string& path, std::string_view bytes, const card::ReadOptions& options,
-              diag::Sink& sink) {
+void read_deck_into(Run& run, const std::string& path, std::string_view bytes,
+                    const card::ReadOptions& options, diag::Sink& sink) {
   const card::CardDeck cards = card::read_cards(path, bytes, options, sink);
   card::Reporter report(sink, &cards);
-  Run run;
   run.source_file = path;
   run.job = build_job_deck(cards, report);
   const namelist::Input input = namelist::parse(cards, report);
   build_steps(input, report, run);
+}
+
+Run read_deck(const std::string& path, std::string_view bytes, const card::ReadOptions& options,
+              diag::Sink& sink) {
+  Run run;
+  read_deck_into(run, path, bytes, options, sink);
   sink.throw_if_errors();
   return run;
 }
