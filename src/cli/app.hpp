@@ -1,12 +1,16 @@
 // The dynalist command line: `run`, `convert`, `tape dump`, `deck`, `hunt`.
 #pragma once
 
+#include "diag/exit_status.hpp"
+
 namespace dynalist::cli {
 
-// Exit status: 0 success, 1 internal failure, 2 deck/input error, 3 job time limit (T on the
-// job card) exceeded.
-enum ExitStatus : int { exit_ok = 0, exit_internal = 1, exit_input = 2, exit_time_limit = 3 };
+using diag::ExitStatus;
+using enum diag::ExitStatus;
 
+// Parses the command line and runs the subcommand; returns the exit status. Every message is
+// in one form: `FILE:CARD:COLUMN: error: ...`, or `dynalist SUBCOMMAND: error: ...` when no
+// file is at fault (a command-line mistake too).
 int main(int argc, char** argv);
 
 }  // namespace dynalist::cli

@@ -1,11 +1,13 @@
+// load_job: the bytes read once, then the card reader and grammar (deck::read_deck_into) or the
+// JSON reader; what could be built is kept for the listing of a job that does not run.
 #include "cli/input.hpp"
 
-#include <cstdint>
+#include <algorithm>
 #include <fstream>
+#include <new>
 #include <sstream>
 
-#include "card/reporter.hpp"
-#include "deck/job_deck.hpp"
+#include "card/card.hpp"
 #include "deck/read.hpp"
 #include "json/model_json.hpp"
 
@@ -25,18 +27,24 @@ InputKind detect_input_kind(const std::string& path, const std::string& bytes) {
   return InputKind::deck;
 }
 
-std::string read_file_bytes(const std::string& path, diag::Sink& sink) {
+namespace {
+
+// The whole file; false (and an error naming it) if it cannot be read.
+bool read_file_bytes(const std::string& path, diag::Sink& sink, std::string& bytes) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    sink.error({path, 0, 0, {}}, "cannot open the file");
-    throw diag::InputError("cannot open " + path);
+  if (in) {
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    if (!in.bad()) {
+      bytes = std::move(ss).str();
+      return true;
+    }
   }
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  sink.error({path, 0, 0, {}}, "cannot read the file");
+  return false;
 }
 
-static std::vector<std::string> split_lines(const std::string& bytes) {
+std::vector<std::string> split_lines(const std::string& bytes) {
   std::vector<std::string> lines;
   std::size_t start = 0;
   while (start < bytes.size()) {
@@ -50,48 +58,50 @@ static std::vector<std::string> split_lines(const std::string& bytes) {
   return lines;
 }
 
+}  // namespace
+
 LoadedJob load_job(const std::string& path, const card::ReadOptions& options, diag::Sink& sink) {
-  std::string bytes = read_file_bytes(path, sink);
   LoadedJob job;
-  job.kind = detect_input_kind(path, bytes);
-  if (job.kind == InputKind::json) {
-    job.run = json::run_from_json(path, bytes, sink);
-  } else {
-    job.run = deck::read_deck(path, bytes, options, sink);
-    job.card_images = split_lines(bytes);
+  try {
+    std::string bytes;
+    if (!read_file_bytes(path, sink, bytes)) return job;
+    job.kind = detect_input_kind(path, bytes);
+    if (job.kind == InputKind::json) {
+      try {
+        job.run = json::run_from_json(path, bytes, sink);
+      } catch (const diag::InputError&) {
+        job.run = deck::Run();  // the JSON reader stops at its first layer with errors
+      }
+    } else {
+      job.card_images = split_lines(bytes);
+      deck::read_deck_into(job.run, path, bytes, options, sink);
+    }
+  } catch (const std::bad_alloc&) {
+    // A model within the fixed limits (deck/limits.hpp) may still not fit this machine.
+    sink.error({path, 0, 0, {}}, out_of_memory("while reading the input"));
   }
   return job;
 }
 
-}  // namespace dynalist::cli
+std::string out_of_memory(const std::string& when) {
+  return "out of memory " + when +
+         ": the model is too large for this machine (limits: docs/errors.md)";
+}
 
-namespace dynalist::cli {
-
-LoadedJob salvage_job(const std::string& path, const card::ReadOptions& options) {
-  LoadedJob job;
-  try {
-    diag::Sink scratch(SIZE_MAX);  // the real diagnostics are already in the job's sink
-    const std::string bytes = read_file_bytes(path, scratch);
-    job.kind = detect_input_kind(path, bytes);
-    if (job.kind == InputKind::json) return job;
-    job.card_images = split_lines(bytes);
-    const card::CardDeck cards = card::read_cards(path, bytes, options, scratch);
-    card::Reporter report(scratch, &cards);
-    job.run.job = deck::build_job_deck(cards, report);
-    const std::vector<const card::Card*> data = cards.data_cards();
-    if (!data.empty()) {
-      const std::string_view title =
-          card::trim_right(std::string_view(data.front()->image).substr(1));
-      if (title.find_first_not_of(' ') == std::string_view::npos ||
-          title[title.find_first_not_of(' ')] != '$') {
-        job.run.title = std::string(title);
-        job.run.title_card = data.front()->number;
-      }
-    }
-  } catch (const std::exception&) {
-    // Best effort only: the listing then shows less, the errors are reported regardless.
+std::vector<diag::Diagnostic> with_card_images(const diag::Sink& sink, const std::string& file,
+                                               const LoadedJob& job) {
+  std::vector<diag::Diagnostic> all = sink.all();
+  const auto& images = job.card_images;
+  for (auto& d : all) {
+    if (!d.card_image.empty() || d.where.file != file || d.where.card < 1) continue;
+    if (static_cast<std::size_t>(d.where.card) > images.size()) continue;
+    std::string image = images[static_cast<std::size_t>(d.where.card - 1)];
+    image = std::string(card::trim_right(image.substr(0, std::min<std::size_t>(image.size(), 80))));
+    bool printable = true;
+    for (char c : image) printable = printable && c >= 0x20 && c <= 0x7E;
+    if (printable) d.card_image = std::move(image);
   }
-  return job;
+  return all;
 }
 
 }  // namespace dynalist::cli

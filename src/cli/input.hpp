@@ -17,20 +17,26 @@ enum class InputKind { deck, json };
 InputKind detect_input_kind(const std::string& path, const std::string& bytes);
 
 struct LoadedJob {
+  // The job as read. After errors, what the listing can still show: a deck's control cards,
+  // title and steps as far as they were built; nothing of a JSON model that did not read.
   deck::Run run;
   InputKind kind = InputKind::deck;
   std::vector<std::string> card_images;  // the deck's lines as read (for the listing's echo)
 };
 
-// Reads the file and parses it; diagnostics go to sink. Throws diag::InputError.
+// Reads the file once and parses it. Never throws for bad input: every diagnostic goes to the
+// sink, and sink.has_errors() says whether the job can run. Running out of memory is an error
+// too ("out of memory while reading the input").
 LoadedJob load_job(const std::string& path, const card::ReadOptions& options, diag::Sink& sink);
 
-// What the listing can still show of a deck that did not read cleanly (load_job threw):
-// its lines for the card echo, its control cards for the dayfile and its title card.
-// Never throws; whatever cannot be recovered is left empty (a JSON model gives nothing).
-LoadedJob salvage_job(const std::string& path, const card::ReadOptions& options);
+// A model within the fixed limits (deck/limits.hpp) may still not fit this machine's memory
+// (NJ=5000 needs 800 MB for its matrices alone): the error says so, `when` it happened.
+std::string out_of_memory(const std::string& when);
 
-// Reads a whole file; a missing or unreadable file is an input error naming it.
-std::string read_file_bytes(const std::string& path, diag::Sink& sink);
+// The diagnostics of the sink, each one that names a card of this job's deck given the card
+// as punched: errors found after the deck was read (segments, tapes) name a card through the
+// step's origins but carry no image, and every error shows its card and caret.
+std::vector<diag::Diagnostic> with_card_images(const diag::Sink& sink, const std::string& file,
+                                               const LoadedJob& job);
 
 }  // namespace dynalist::cli

@@ -12,16 +12,18 @@ namespace dynalist::cli {
 
 struct RunOptions {
   std::string input;         // deck or JSON model
-  std::string listing_out;   // empty: standard output
-  std::string results_json;  // empty: none
+  std::string listing_out;   // empty or "-": standard output
+  std::string results_json;  // empty: none; "-": standard output
   std::string tape_dir;      // empty: <deck without extension>.tapes next to the deck
   card::ReadOptions read;
   bool reproducible = false;  // fixed date and CPU time in the listing (regression tests)
+  bool verbose = false;       // routine notes too (the character set of an 029 deck)
 };
 
 std::string default_tape_dir(const std::string& input);
 
-// Returns the exit status (see app.hpp).
+// Reads the job, runs its steps, renders the listing's end; returns the exit status
+// (diag/exit_status.hpp).
 int run_job(const RunOptions& options, std::ostream& err);
 
 }  // namespace dynalist::cli

@@ -1,6 +1,5 @@
 #include "cli/time_limit.hpp"
 
-#include <fcntl.h>
 #include <sys/resource.h>
 #include <unistd.h>
 
@@ -8,6 +7,8 @@
 #include <csignal>
 #include <memory>
 #include <optional>
+
+#include "diag/exit_status.hpp"
 
 namespace dynalist::cli::time_limit {
 
@@ -34,40 +35,37 @@ void write_all(int fd, const std::string& text) {
 extern "C" void on_cpu_limit(int) {
   const Fallback* f = g_fallback.load();
   if (f) {
-    int fd = STDOUT_FILENO;
-    if (!f->listing_path.empty() && f->listing_offset >= 0) {
-      // A streamed listing: keep what it held at the step's start, write the tail after it.
-      fd = ::open(f->listing_path.c_str(), O_WRONLY | O_CLOEXEC);
-      if (fd >= 0) {
-        const int truncated = ::ftruncate(fd, static_cast<off_t>(f->listing_offset));
-        (void)truncated;  // /dev/null cannot be truncated, and need not be
-        ::lseek(fd, static_cast<off_t>(f->listing_offset), SEEK_SET);
-      }
-    } else if (!f->listing_path.empty()) {
-      fd = ::open(f->listing_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    if (f->listing_keep >= 0) {
+      // What the step wrote after its start is cut off (/dev/null cannot be, and need not be).
+      const int truncated = ::ftruncate(f->listing_fd, static_cast<off_t>(f->listing_keep));
+      (void)truncated;
+      ::lseek(f->listing_fd, static_cast<off_t>(f->listing_keep), SEEK_SET);
     }
-    if (fd >= 0) write_all(fd, f->listing);
+    if (f->listing_fd >= 0) write_all(f->listing_fd, f->listing_tail);
     write_all(STDERR_FILENO, f->message);
     for (const std::string& path : f->remove_files) ::unlink(path.c_str());
     if (!f->remove_directory.empty()) ::rmdir(f->remove_directory.c_str());
   }
-  ::_exit(3);  // exit_time_limit (cli/app.hpp)
+  ::_exit(diag::exit_time_limit);
 }
 
 }  // namespace
+
+double cpu_seconds() {
+  rusage ru{};
+  ::getrusage(RUSAGE_SELF, &ru);
+  return static_cast<double>(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
+         static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec) * 1e-6;
+}
 
 void arm(long long seconds) {
   struct sigaction sa {};
   sa.sa_handler = on_cpu_limit;
   sigemptyset(&sa.sa_mask);
   ::sigaction(SIGXCPU, &sa, nullptr);
-  // Already past T (a program running jobs in one process): the job runner's own check
+  // Already past T (a program running jobs in one process): the step runner's own check
   // stops the job before its first step, with the whole listing.
-  rusage ru{};
-  ::getrusage(RUSAGE_SELF, &ru);
-  const double used = static_cast<double>(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
-                      static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec) * 1e-6;
-  if (used >= static_cast<double>(seconds)) return;
+  if (cpu_seconds() >= static_cast<double>(seconds)) return;
   rlimit lim{};
   if (::getrlimit(RLIMIT_CPU, &lim) != 0) return;
   const auto soft = static_cast<rlim_t>(seconds < 1 ? 1 : seconds);

@@ -1,12 +1,13 @@
 // `dynalist deck VEHICLE.json --speed V -o DECK`: the card deck a 1974 engineer would have
 // punched for the vehicle at one speed (built by build_run, punched by json::run_to_deck).
 #include <cmath>
-#include <fstream>
 #include <ostream>
 
 #include "diag/diagnostic.hpp"
+#include "diag/exit_status.hpp"
 #include "hunt/hunt.hpp"
 #include "hunt/vehicle_file.hpp"
+#include "io/checked_file.hpp"
 #include "json/model_json.hpp"
 
 namespace dynalist::hunt {
@@ -24,22 +25,21 @@ int run_deck_from_vehicle(const DeckFromVehicleOptions& o, std::ostream& err) {
     const Vehicle v = read_vehicle_file(o.vehicle_path, sink);
     sink.throw_if_errors();
     const std::string text = json::run_to_deck(build_run(v, o.speed, o.keep, o.vehicle_path));
-    std::ofstream out(o.out, std::ios::binary);
-    out << text;
-    out.close();
-    if (!out) {
-      sink.error({o.out, 0, 0, {}}, "cannot write the deck");
+    try {
+      io::write_file(o.out, text);  // "-": standard output
+    } catch (const io::FileError& e) {
+      sink.error({o.out, 0, 0, {}}, "cannot write the deck: " + e.message());
       sink.throw_if_errors();
     }
     diag::print(err, sink.all());
-    return 0;
+    return diag::exit_ok;
   } catch (const diag::InputError&) {
     diag::print(err, sink.all());
-    return 2;
+    return diag::exit_input;
   } catch (const std::exception& e) {
     diag::print(err, sink.all());
     err << "dynalist deck: internal error: " << e.what() << '\n';
-    return 1;
+    return diag::exit_internal;
   }
 }
 

@@ -8,20 +8,21 @@
 #include <cstdio>
 #include <exception>
 #include <filesystem>
-#include <fstream>
 #include <ostream>
 
 #include "diag/diagnostic.hpp"
+#include "diag/exit_status.hpp"
 #include "hunt/labels.hpp"
 #include "hunt/outputs.hpp"
 #include "hunt/plot.hpp"
 #include "hunt/vehicle_file.hpp"
+#include "io/checked_file.hpp"
 
 namespace dynalist::hunt {
 
 namespace {
 
-constexpr int exit_ok = 0, exit_internal = 1, exit_input = 2;
+using enum diag::ExitStatus;
 
 // A one-line bar redrawn in place, only on a terminal and only once the sweep has taken
 // more than a second (a quick sweep prints nothing).
@@ -55,14 +56,13 @@ class ProgressBar {
 };
 
 bool write_file(const std::string& path, const std::string& text, diag::Sink& sink) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  out.close();
-  if (!out) {
-    sink.error({path, 0, 0, {}}, "cannot write the file");
+  try {
+    io::write_file(path, text);  // "-": standard output
+    return true;
+  } catch (const io::FileError& e) {
+    sink.error({path, 0, 0, {}}, "cannot write the file: " + e.message());
     return false;
   }
-  return true;
 }
 
 std::string options_file(const HuntOptions& o) {

@@ -115,6 +115,33 @@ TEST(TimeLimit, LongEigensolveListingOnStandardOutput) {
   EXPECT_FALSE(fs::exists(dir.path / "t")) << "the tape directory the job created is removed again";
 }
 
+// Through a pipe the listing cannot be cut back: what the interrupted step printed (its
+// component's input) is held back until the step's end, so the handler's TIME LIMIT block
+// follows the listing as it stood at the step's start, byte for byte the listing a file gets.
+TEST(TimeLimit, LongEigensolveListingThroughAPipe) {
+  TempDir dir("time-limit");
+  int card = 0;
+  const fs::path deck = dir.path / "long.deck";
+  write_text(deck, long_job(600, &card));
+  const std::string bin = "'" + std::string(DYNALIST_BINARY) + "' run --reproducible '" +
+                          deck.string() + "' --tape-dir '" + (dir.path / "t").string() + "'";
+  const fs::path piped = dir.path / "piped.txt", status = dir.path / "status.txt";
+  const std::string cmd = "{ " + bin + " 2>/dev/null; echo $? >'" + status.string() +
+                          "'; } | cat >'" + piped.string() + "'";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  EXPECT_EQ(read_text(status), "3\n");
+  const fs::path file = dir.path / "file.txt";
+  const auto r = run_dynalist("run --reproducible '" + deck.string() + "' --tape-dir '" +
+                                  (dir.path / "t").string() + "' -o '" + file.string() + "'",
+                              dir.path);
+  EXPECT_EQ(r.status, 3) << r.err;
+  const std::string listing = read_text(piped);
+  EXPECT_NE(listing.find("REASON  TIME LIMIT"), std::string::npos);
+  EXPECT_EQ(listing.find("INFORMATION IS FOR COMPONENT  3.00"), std::string::npos)
+      << "the interrupted step's output";
+  EXPECT_EQ(listing, read_text(file));
+}
+
 // What standard error would have carried had the job ended normally reaches it when the limit
 // strikes inside a step too, ahead of the TIME LIMIT line: the deck's own warnings (here a
 // value given twice in the interrupted step) and those of the steps already run (the first
@@ -137,8 +164,8 @@ TEST(TimeLimit, WarningsBeforeTheLimitAreNotLost) {
   const fs::path deck = dir.path / "long.deck";
   write_text(deck, text);
   const auto r =
-      run_dynalist("run '" + deck.string() + "' --tape-dir '" + (dir.path / "t").string() +
-                       "' -o '" + (dir.path / "l.txt").string() + "'",
+      run_dynalist("run --verbose '" + deck.string() + "' --tape-dir '" +
+                       (dir.path / "t").string() + "' -o '" + (dir.path / "l.txt").string() + "'",
                    dir.path);
   ASSERT_EQ(r.status, 3) << r.err;
   const std::string d = deck.string();
@@ -158,7 +185,9 @@ TEST(TimeLimit, WarningsBeforeTheLimitAreNotLost) {
   EXPECT_NE(twice_line.find("ISYMC"), std::string::npos) << twice_line;
   EXPECT_LT(newtap, limit);
   EXPECT_LT(given_twice, limit);
-  EXPECT_NE(r.err.find("note: character set"), std::string::npos) << "notes too:\n" << r.err;
+  EXPECT_NE(r.err.find("note: character set"), std::string::npos)
+      << "notes too (a routine one with --verbose):\n"
+      << r.err;
 }
 
 // T is octal on the card: T10 is 8 seconds, and a job well inside it is not disturbed.
