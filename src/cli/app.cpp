@@ -3,6 +3,7 @@
 #include "cli/app.hpp"
 
 #include <CLI/CLI.hpp>
+
 #include <exception>
 #include <initializer_list>
 #include <iostream>
@@ -72,8 +73,7 @@ int main(int argc, char** argv) {
                       "write the listing to this file (- for standard output, the default)");
   run_cmd->add_option("--json", run.results_json,
                       "write the roots as JSON to this file (- for standard output)");
-  run_cmd->add_option("--tape-dir", run.tape_dir,
-                      "tape directory (default: DECK.tapes beside the deck)");
+  run_cmd->add_option("--tape-dir", run.tape_dir, "tape directory (default: DECK.tapes beside the deck)");
   run_cmd->add_flag("--reproducible", run.reproducible,
                     "fixed date and CPU time in the listing, for comparisons");
   add_read_options(*run_cmd, charset, expand_tabs, verbose);

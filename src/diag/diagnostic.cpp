@@ -110,12 +110,9 @@ void Sink::throw_if_errors() const {
 
 static const char* severity_name(Severity s) {
   switch (s) {
-    case Severity::note:
-      return "note";
-    case Severity::warning:
-      return "warning";
-    case Severity::error:
-      return "error";
+    case Severity::note: return "note";
+    case Severity::warning: return "warning";
+    case Severity::error: return "error";
   }
   return "error";
 }

@@ -23,13 +23,6 @@ fs::path legacy(const std::string& name) {
   return source_dir() / "legacy" / name;
 }
 
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> lines;
-  std::istringstream in(text);
-  for (std::string l; std::getline(in, l);) lines.push_back(l);
-  return lines;
-}
-
 // Every line of standard error is a diagnostic in the one form, or the card image and caret
 // under one (indented by two).
 void expect_gcc_form(const std::string& err) {

@@ -228,14 +228,8 @@ TEST_P(DocsExamples, RunAsWritten) {
   }
 }
 
-std::string test_name(const ::testing::TestParamInfo<std::string>& param) {
-  std::string n = param.param;
-  for (char& c : n)
-    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-  return n;
-}
-
-INSTANTIATE_TEST_SUITE_P(Docs, DocsExamples, ::testing::ValuesIn(documents()), test_name);
+INSTANTIATE_TEST_SUITE_P(Docs, DocsExamples, ::testing::ValuesIn(documents()),
+                         [](const auto& param) { return param_name(param.param); });
 
 TEST(DocsExamplesExtractor, FindsBlocksSpansMarkersAndContinuations) {
   const std::string md =

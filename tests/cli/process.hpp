@@ -5,11 +5,13 @@
 #include <sys/wait.h>
 
 #include <array>
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace dynalist::testing {
 
@@ -65,5 +67,20 @@ inline ProcessResult run_dynalist(const std::string& args, const std::filesystem
 }
 
 inline std::filesystem::path source_dir() { return DYNALIST_SOURCE_DIR; }
+
+// The lines of a text, without their newlines.
+inline std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+// A file name as a GoogleTest parameter name: letters and digits, '_' for the rest.
+inline std::string param_name(std::string name) {
+  for (char& c : name)
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  return name;
+}
 
 }  // namespace dynalist::testing

@@ -39,13 +39,6 @@ bool run_here(const std::vector<Expectation>& rows) {
   return true;
 }
 
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> lines;
-  std::stringstream ss(text);
-  for (std::string l; std::getline(ss, l);) lines.push_back(l);
-  return lines;
-}
-
 // A card with nothing printable on it (binary garbage) has no image to show under its error.
 bool blank_card(const std::vector<std::string>& lines, int card) {
   if (card < 1 || static_cast<std::size_t>(card) > lines.size()) return false;
@@ -128,14 +121,8 @@ TEST_P(FaultDeck, AnswersAsTheTableSays) {
   }
 }
 
-std::string test_name(const ::testing::TestParamInfo<std::string>& param) {
-  std::string n = param.param;
-  for (char& c : n)
-    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-  return n;
-}
-
-INSTANTIATE_TEST_SUITE_P(Decks, FaultDeck, ::testing::ValuesIn(table_decks()), test_name);
+INSTANTIATE_TEST_SUITE_P(Decks, FaultDeck, ::testing::ValuesIn(table_decks()),
+                         [](const auto& param) { return param_name(param.param); });
 
 // No deck without expectations, no expectations without a deck.
 TEST(FaultTable, EveryDeckHasExpectationsAndEveryRowADeck) {

@@ -24,13 +24,6 @@ std::map<std::string, std::string> snapshot(const fs::path& dir) {
   return files;
 }
 
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> lines;
-  std::stringstream ss(text);
-  for (std::string l; std::getline(ss, l);) lines.push_back(l);
-  return lines;
-}
-
 // Table 8's first component (cards 11-26, written to a tape), then a chain of n masses with
 // its last coordinate the constraint (a long segment 1), on a job card with T1.
 // Returns the deck and sets *long_step_card to the card of the chain's $START.

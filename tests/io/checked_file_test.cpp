@@ -7,29 +7,14 @@
 
 #include <csignal>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
+
+#include "scratch.hpp"
 
 namespace fs = std::filesystem;
 using dynalist::io::CheckedFile;
 using dynalist::io::FileError;
-
-namespace {
-
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("dynalist-io-" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  return dir / name;
-}
-
-std::string contents(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-}  // namespace
+using dynalist::io::testing::contents;
+using dynalist::io::testing::scratch;
 
 TEST(CheckedFile, WritesEveryByte) {
   const fs::path p = scratch("whole.txt");

@@ -12,30 +12,19 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <random>
-#include <sstream>
+
+#include "scratch.hpp"
 
 namespace fs = std::filesystem;
 using dynalist::io::CheckedFile;
 using dynalist::io::CheckedStream;
 using dynalist::io::FileError;
+using dynalist::io::testing::contents;
+using dynalist::io::testing::scratch;
 
 namespace {
-
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("dynalist-io-" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  return dir / name;
-}
-
-std::string contents(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // What can be read from a non-blocking descriptor now.
 std::string drain(int fd) {
