@@ -21,6 +21,7 @@ target_include_directories(dynalist_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_D
 target_link_libraries(dynalist_test_support PUBLIC dynalist_numeric PRIVATE dynalist_warnings)
 
 dynalist_test_dir(io dynalist_io)
+dynalist_test_dir(diag dynalist_diag)
 dynalist_test_dir(card dynalist_card)
 dynalist_test_dir(namelist dynalist_namelist)
 dynalist_test_dir(deck dynalist_deck)

@@ -29,7 +29,11 @@ class Reporter {
   void error(diag::SourceRef where, std::string message, std::string hint,
              std::optional<diag::FixIt> fixit);
   // The index in the sink of the diagnostic reported last (for a later set_hint).
-  std::size_t last_index() const { return sink_.size() - 1; }
+  std::size_t last_index() const { return sink_.last_index(); }
+  // Routine information, printed with --verbose only (diag::Sink::remark).
+  void remark(diag::SourceRef where, std::string message) {
+    if (!sink_.quiet()) note(std::move(where), std::move(message));
+  }
 
   diag::Sink& sink() { return sink_; }
   const CardDeck* deck() const { return deck_; }

@@ -14,6 +14,7 @@
 #include "archive/report.hpp"
 #include "cli/app.hpp"
 #include "cli/archive_commands.hpp"
+#include "cli/files.hpp"
 #include "cli/input.hpp"
 #include "cli/job.hpp"
 #include "io/checked_file.hpp"
@@ -79,7 +80,13 @@ Rerun rerun_listing(const CompareCommand& o, const std::string& bytes, std::ostr
     return r;
   }
   diag::Sink sink;
-  r.listing = archive::read_listing(read_file_bytes(run.listing_out, sink));
+  std::string listing;
+  if (!read_file_bytes(run.listing_out, sink, listing)) {
+    diag::print(err, sink.all());
+    r.status = exit_input;
+    return r;
+  }
+  r.listing = archive::read_listing(listing);
   r.how = std::string(kind == InputKind::json ? "a JSON model" : "a deck") +
           ", run in a temporary tape directory";
   return r;
@@ -88,36 +95,41 @@ Rerun rerun_listing(const CompareCommand& o, const std::string& bytes, std::ostr
 }  // namespace
 
 int run_compare(const CompareCommand& o, std::ostream& out, std::ostream& err) {
+  const CommandFiles files{"dynalist compare", {o.archive, o.rerun}, {{"--json", o.json_out}}, {}};
   diag::Sink sink;
+  const auto fail = [&](const std::string& file, const std::string& message) {
+    diag::print(err, {{diag::Severity::error, {file, 0, 0, {}}, message, {}}});
+    return exit_input;
+  };
   std::string archive_bytes, rerun_bytes;
   try {
-    archive_bytes = read_file_bytes(o.archive, sink);
-    rerun_bytes = read_file_bytes(o.rerun, sink);
+    if (!check_files(files, sink)) sink.throw_if_errors();
+    if (!read_file_bytes(o.archive, sink, archive_bytes) ||
+        !read_file_bytes(o.rerun, sink, rerun_bytes))
+      sink.throw_if_errors();
   } catch (const diag::InputError&) {
     diag::print(err, sink.all());
     return exit_input;
   }
   const archive::Listing archived = archive::read_listing(archive_bytes);
   if (archived.empty()) {
-    err << o.archive
-        << ": error: no block that compare recognizes (component blocks, G and IARANG, "
-           "EIGENVALUES, TRANSFORMED EIGENVECTOR FOR ROOT; docs/archive.md)\n";
-    return exit_input;
+    return fail(o.archive,
+                "no block that compare recognizes (component blocks, G and IARANG, EIGENVALUES, "
+                "TRANSFORMED EIGENVECTOR FOR ROOT; docs/archive.md)");
   }
   const Rerun rerun = rerun_listing(o, rerun_bytes, err);
   if (rerun.status != exit_ok) return rerun.status == exit_internal ? exit_internal : exit_input;
-  if (rerun.listing.empty()) {
-    err << o.rerun << ": error: the rerun's listing holds no block to compare with\n";
-    return exit_input;
-  }
+  if (rerun.listing.empty())
+    return fail(o.rerun, "the rerun's listing holds no block to compare with");
   const archive::Comparison c = archive::compare(archived, rerun.listing, {o.rtol});
   const archive::ReportSources sources{o.archive, o.rerun, rerun.how};
-  out << archive::text_report(c, archived, sources);
+  // With `--json -` the JSON is standard output's, and the report goes to standard error.
+  (o.json_out == "-" ? err : out) << archive::text_report(c, archived, sources);
   if (!o.json_out.empty()) {
     try {
       io::write_file(o.json_out, archive::json_report(c, archived, sources));
     } catch (const io::FileError& e) {
-      err << e.what() << '\n';
+      diag::print(err, {write_error(files.command, e)});
       return exit_input;
     }
   }

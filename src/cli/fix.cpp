@@ -6,22 +6,28 @@
 #include "archive/deck_fix.hpp"
 #include "cli/app.hpp"
 #include "cli/archive_commands.hpp"
+#include "cli/files.hpp"
 #include "cli/input.hpp"
 #include "io/checked_file.hpp"
 
 namespace dynalist::cli {
 
 int run_fix(const FixCommand& options, std::ostream& err) {
+  const CommandFiles files{"dynalist fix", {options.input}, {{"-o", options.output}}, {}};
   std::string bytes;
   diag::Sink sink;
   try {
-    bytes = read_file_bytes(options.input, sink);
+    if (!check_files(files, sink)) sink.throw_if_errors();
+    if (!read_file_bytes(options.input, sink, bytes)) sink.throw_if_errors();
   } catch (const diag::InputError&) {
     diag::print(err, sink.all());
     return exit_input;
   }
   if (detect_input_kind(options.input, bytes) == InputKind::json) {
-    err << options.input << ": error: a JSON model has no cards to repair (fix reads decks)\n";
+    diag::print(err, {{diag::Severity::error,
+                       {options.input, 0, 0, {}},
+                       "a JSON model has no cards to repair (fix reads decks)",
+                       {}}});
     return exit_input;
   }
   const archive::FixResult r = archive::fix_deck(options.input, std::move(bytes), options.read);
@@ -39,7 +45,7 @@ int run_fix(const FixCommand& options, std::ostream& err) {
   try {
     io::write_file(options.output, r.bytes);
   } catch (const io::FileError& e) {
-    err << e.what() << '\n';
+    diag::print(err, {write_error(files.command, e)});
     return exit_input;
   }
   err << "dynalist fix: " << r.applied.size() << " repair(s); " << options.output
