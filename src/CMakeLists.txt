@@ -1,5 +1,6 @@
 # Modules, dependencies one way:
-# io (files), diag -> card -> namelist -> deck -> numeric -> {tape, listing, json} -> hunt -> cli
+# io (files), diag -> card -> namelist -> deck -> numeric -> {tape, listing, json,
+# hunt/continuation} -> hunt -> cli
 add_subdirectory(io)
 add_subdirectory(diag)
 add_subdirectory(card)
@@ -9,5 +10,6 @@ add_subdirectory(numeric)
 add_subdirectory(tape)
 add_subdirectory(listing)
 add_subdirectory(json)
+add_subdirectory(hunt/continuation)
 add_subdirectory(hunt)
 add_subdirectory(cli)

@@ -1,26 +1,33 @@
 #!/usr/bin/python3
-"""The hunting sweep of tests/bench/hunt_sweep.cpp done with numpy/scipy, for comparison.
+"""The hunting sweep done with numpy/scipy, timed against `dynalist hunt` as whole processes.
 
 Same work per speed as `dynalist hunt` (docs/hunting.md, METHOD.md): build the truck at V from
 Table 1, segment 1 (its 12 complex modes, scipy.linalg.eig = LAPACK dggev on the 12 x 12 state
 pencil, sorted by modulus), segment 2 (keep all 12), segment 3 (T^T A T per instance in the
 real basis (Re psi, Im psi), G elimination, the 28 x 28 pencil solved by dggev with right
 eigenvectors, infinite roots dropped, eigenvectors rebuilt from the velocity half on the 18
-spatial coordinates and normalised, roots sorted by descending modulus). 1000 speeds from
-50 to 1548.5 ft/s, one thread.
+spatial coordinates and normalised, roots sorted by descending modulus), one thread.
 
-Usage: tools/bench-hunt-numpy.py [--speeds N] [--cxx build/bench/hunt_sweep] [--rounds R]
-With --cxx it also runs the C++ benchmark and prints the ratio. With --rounds R (and --cxx)
-it alternates the numpy sweep and the C++ sweeps R times and prints each side's minimum and
-median and the ratio of the medians: on a machine whose speed drifts within minutes, one
-numpy run and one C++ run can fall in different phases.
+Usage:
+  tools/bench-hunt-numpy.py [--speeds FROM:TO:STEP]
+      the numpy sweep once (default 100:1099:1, the 1000 speeds of docs/performance.md), its
+      time and first unstable grid speed;
+  tools/bench-hunt-numpy.py --versus build/dynalist [OTHER/dynalist ...] [--rounds R]
+      R rounds (default 7), each timing, as whole processes one after the other, this script's
+      numpy sweep and `DYNALIST hunt legacy/tvs14-vehicle.json --speeds FROM:TO:STEP --json OUT`
+      for every DYNALIST given; prints each side's minimum, median and maximum wall time (and
+      CPU time, user + system) and the ratios of the medians. On a shared machine whose speed drifts within minutes only
+      interleaved rounds compare.
 """
-import statistics
 import argparse
-import json
+import os
+import resource
+import statistics
 import subprocess
 import sys
+import tempfile
 import time
+from pathlib import Path
 
 import numpy as np
 import scipy.linalg
@@ -164,71 +171,67 @@ def synthesize(v, body_ordered):
     return lam_s[order], u[:, order]
 
 
-def interleaved(args, speeds, body):
-    """numpy, then the C++ continuation sweeps (1 and 2 threads), args.rounds times."""
-    times = {"numpy": [], "1": [], "2": []}
-    for _ in range(args.rounds):
-        t0 = time.perf_counter()
-        for v in speeds:
-            synthesize(v, body)
-        times["numpy"].append((time.perf_counter() - t0) * 1e3)
-        out = subprocess.run([args.cxx, "--benchmark_filter=BM_HuntSweep1000/",
-                              "--benchmark_format=json", "--benchmark_min_time=0.3"],
-                             check=True, capture_output=True, text=True).stdout
-        for b in json.loads(out)["benchmarks"]:
-            ms = b["real_time"] if b["time_unit"] == "ms" else b["real_time"] / 1e6
-            times[b["run_name"].split("/")[1]].append(ms)
-    numpy_med = statistics.median(times["numpy"])
-    print(f"{args.rounds} rounds, ms for {len(speeds)} speeds:")
-    for name, label in (("numpy", "numpy/scipy"), ("1", "C++ continuation, 1 thread"),
-                        ("2", "C++ continuation, 2 threads")):
-        t = times[name]
-        line = f"{label}: min {min(t):.1f}, median {statistics.median(t):.1f}, max {max(t):.1f}"
-        if name != "numpy":
-            line += f"; median ratio numpy/C++ = {numpy_med / statistics.median(t):.1f}x"
-        print(line)
+def grid(text):
+    lo, hi, step = (float(x) for x in text.split(":"))
+    return lo + step * np.arange(int(np.floor((hi - lo) / step + 1e-9)) + 1)
+
+
+def timed(cmd):
+    """(wall, CPU) seconds of one process: CPU is user + system time of the child."""
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    t0 = time.perf_counter()
+    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
+    wall = time.perf_counter() - t0
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return wall, (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+
+
+def versus(args):
+    """numpy and each dynalist as processes, alternated args.rounds times."""
+    root = Path(__file__).resolve().parent.parent
+    vehicle = str(root / "legacy" / "tvs14-vehicle.json")
+    sides = {"numpy/scipy": [sys.executable, __file__, "--speeds", args.speeds]}
+    with tempfile.TemporaryDirectory() as tmp:
+        for k, exe in enumerate(args.versus):
+            sides[exe] = [exe, "hunt", vehicle, "--speeds", args.speeds,
+                          "--json", str(Path(tmp) / f"hunt{k}.json")]
+        times = {name: [] for name in sides}
+        print(f"load before: {os.getloadavg()[0]:.2f}")
+        for _ in range(args.rounds):
+            for name, cmd in sides.items():
+                times[name].append(timed(cmd))
+        print(f"load after: {os.getloadavg()[0]:.2f}")
+    print(f"{args.rounds} rounds, seconds per process, speeds {args.speeds}:")
+    for what, k in (("wall", 0), ("CPU", 1)):
+        numpy_med = statistics.median(t[k] for t in times["numpy/scipy"])
+        for name, runs in times.items():
+            t = [r[k] for r in runs]
+            line = (f"{what:4} {name}: min {min(t):.3f}, median {statistics.median(t):.3f}, "
+                    f"max {max(t):.3f}")
+            if name != "numpy/scipy":
+                line += f"; ratio of medians numpy/dynalist {numpy_med / statistics.median(t):.1f}x"
+            print(line)
     return 0
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--speeds", type=int, default=1000)
-    ap.add_argument("--cxx", help="the C++ benchmark binary (build/bench/hunt_sweep)")
-    ap.add_argument("--rounds", type=int, default=0,
-                    help="alternate numpy and C++ this many times (needs --cxx)")
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[1])
+    ap.add_argument("--speeds", default="100:1099:1", help="FROM:TO:STEP in ft/s")
+    ap.add_argument("--versus", nargs="+", metavar="DYNALIST",
+                    help="dynalist executables to time against the numpy sweep")
+    ap.add_argument("--rounds", type=int, default=7)
     args = ap.parse_args()
-    speeds = 50.0 + 1.5 * np.arange(args.speeds)
+    if args.versus:
+        return versus(args)
+    speeds = grid(args.speeds)
     body = tuple(x for x in (np.diag([MB, IB]), np.zeros((2, 2)), np.zeros((2, 2))))
-    synthesize(450.0, body)  # warm up
-    if args.rounds > 0:
-        if not args.cxx:
-            ap.error("--rounds needs --cxx")
-        return interleaved(args, speeds, body)
     t0 = time.perf_counter()
-    largest = []
-    for v in speeds:
-        lam, _ = synthesize(v, body)
-        largest.append(lam.real.max())
+    largest = [synthesize(v, body)[0].real.max() for v in speeds]
     numpy_s = time.perf_counter() - t0
     unstable = [v for v, s in zip(speeds, largest) if s > 0]
     print(f"numpy/scipy: {len(speeds)} speeds in {numpy_s * 1e3:.1f} ms "
-          f"({numpy_s / len(speeds) * 1e6:.0f} us per speed, numpy {np.__version__}, "
-          f"scipy {scipy.__version__})")
-    print(f"numpy/scipy: first unstable speed on the grid: "
+          f"(numpy {np.__version__}, scipy {scipy.__version__}); first unstable grid speed: "
           f"{unstable[0] if unstable else 'none'} ft/s")
-    if args.cxx:
-        out = subprocess.run([args.cxx, "--benchmark_filter=BM_HuntSweep1000",
-                              "--benchmark_format=json", "--benchmark_repetitions=3",
-                              "--benchmark_report_aggregates_only=true"],
-                             check=True, capture_output=True, text=True).stdout
-        for b in json.loads(out)["benchmarks"]:
-            if b.get("aggregate_name") != "median":
-                continue
-            ms = b["real_time"] if b["time_unit"] == "ms" else b["real_time"] / 1e6
-            name, threads = b["run_name"].split("/")[:2]
-            how = "QZ at every speed" if name.endswith("Qz") else "continuation"
-            print(f"C++ {how} ({threads} thread(s)): {ms:.1f} ms; "
-                  f"numpy/C++ = {numpy_s * 1e3 / ms:.1f}x")
     return 0
 
 

@@ -9,74 +9,16 @@
 #include <stdexcept>
 #include <thread>
 
-#if defined(__GLIBC__)
-#include <malloc.h>
-#endif
-
-#include "diag/diagnostic.hpp"
 #include "hunt/continued_solver.hpp"
 #include "numeric/gemm.hpp"
-#include "numeric/segments.hpp"
 
 namespace dynalist::hunt {
 
-VehicleModel::VehicleModel(Vehicle vehicle, int keep)
-    : vehicle_(std::move(vehicle)),
-      keep_(keep < 0 ? truck_free_modes : keep),
-      edit_(build_edit(keep)),
-      synthesis_(build_synthesis(vehicle_)) {
-  diag::Sink sink;
-  body_ = numeric::compute_component_modes(build_body(vehicle_), deck::Origins{}, sink);
-}
-
-numeric::SynthesisResult VehicleModel::synthesize(double speed) const {
-  diag::Sink sink;
-  const deck::Origins none;
-  std::vector<numeric::ComponentData> file;
-  file.reserve(2);
-  file.push_back(numeric::compute_component_modes(build_truck(vehicle_, speed), none, sink));
-  file.push_back(body_);
-  const auto edited = numeric::edit_modes(file, edit_, none, sink);
-  return numeric::synthesize(edited, synthesis_, none, sink);
-}
-
-std::vector<ModeSample> hunting_modes(const numeric::SynthesisResult& r) {
-  std::vector<ModeSample> out;
-  for (const auto& root : r.roots) {
-    // The real form gives exact conjugates and exactly real roots; the complex one leaves
-    // rounding-level imaginary parts on real roots: those count as real.
-    const double im = root.lambda.imag();
-    const bool real = std::abs(im) <= 1e-12 * std::abs(root.lambda);
-    if (!real && im < 0) continue;
-    ModeSample m;
-    m.lambda = real ? cdouble(root.lambda.real(), 0.0) : root.lambda;
-    m.shape = root.eigenvector;
-    m.dominant = root.dominant;
-    out.push_back(std::move(m));
-  }
-  return out;
-}
-
-std::vector<ModeSample> VehicleModel::solve(double speed) const {
-  return hunting_modes(synthesize(speed));
-}
-
 namespace {
 
-// Every speed allocates and frees small matrices while its results pile up behind them, at
-// the top of the worker's heap. glibc hands a free top above 128 KB back to the kernel and
-// faults it in again at the next speed: a fifth of the sweep's time went to that (measured,
-// docs/performance.md section 6). Keeping freed memory (process-wide, as mallopt is) and
-// growing the heap 16 MB at a time stops it; the memory is the program's peak either way.
-void keep_freed_memory() {
-#if defined(__GLIBC__)
-  static const bool once = [] {
-    mallopt(M_TRIM_THRESHOLD, 256 << 20);
-    mallopt(M_TOP_PAD, 16 << 20);
-    return true;
-  }();
-  (void)once;
-#endif
+// The one place where the sweep chooses how a model is solved from speed to speed.
+bool solved_by_continuation(const VehicleModel&, SweepSolver solver) {
+  return solver == SweepSolver::continuation;
 }
 
 }  // namespace
@@ -84,8 +26,7 @@ void keep_freed_memory() {
 std::vector<SpeedModes> run_sweep(const VehicleModel& model, const std::vector<double>& speeds,
                                   int threads, const SweepProgress& progress, SweepSolver solver,
                                   SweepStats* stats) {
-  numeric::use_single_threaded_blas();  // small products from our own threads
-  keep_freed_memory();
+  numeric::use_single_threaded_blas();  // QZ from our own threads
   const std::size_t n = speeds.size();
   const std::size_t chunks = (n + sweep_chunk - 1) / sweep_chunk;
   std::vector<SpeedModes> out(n);
@@ -100,7 +41,7 @@ std::vector<SpeedModes> run_sweep(const VehicleModel& model, const std::vector<d
   auto work = [&] {
     try {
       std::optional<ContinuedSolver> continued;
-      if (solver == SweepSolver::continuation) continued.emplace(model);
+      if (solved_by_continuation(model, solver)) continued.emplace(model);
       for (;;) {
         const std::size_t c = next.fetch_add(1);
         if (c >= chunks || failed.load()) break;

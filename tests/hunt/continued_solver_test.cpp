@@ -10,15 +10,15 @@
 #include <algorithm>
 #include <cmath>
 
+#include "hunt/continuation/pencil_continuation.hpp"
 #include "hunt/hunt.hpp"
 #include "hunt/sweep.hpp"
 #include "hunt/vehicle.hpp"
-#include "numeric/pencil_continuation.hpp"
 
 namespace {
 
 using namespace dynalist::hunt;
-using dynalist::numeric::PencilContinuation;
+using dynalist::hunt::PencilContinuation;
 
 struct Worst {
   double root = 0;        // relative root error over its bound (see root_bound), every mode

@@ -1,6 +1,6 @@
 // PencilContinuation: Newton continuation of a real pencil's eigendecomposition, checked
 // against QZ on the new pencil (eigenvalues, residuals), and for its refusals.
-#include "numeric/pencil_continuation.hpp"
+#include "hunt/continuation/pencil_continuation.hpp"
 
 #include <gtest/gtest.h>
 
@@ -11,8 +11,13 @@
 
 #include "numeric/state_form.hpp"
 
-namespace dynalist::numeric {
+namespace dynalist::hunt {
 namespace {
+
+using numeric::build_state_form;
+using numeric::EigenStatus;
+using numeric::RealGeneralizedEigenSolver;
+using numeric::solve_pencil;
 
 MatrixXd random_matrix(int n, std::mt19937& rng) {
   std::normal_distribution<double> d;
@@ -56,7 +61,7 @@ PencilContinuation started(const Pencil& p) {
   RealGeneralizedEigenSolver qz;
   EXPECT_EQ(solve_pencil(qz, p.a, p.b, true), EigenStatus::ok);
   PencilContinuation cont;
-  EXPECT_TRUE(cont.start(qz, p.a));
+  EXPECT_TRUE(cont.start(qz));
   return cont;
 }
 
@@ -112,7 +117,7 @@ TEST(PencilContinuation, EigenvectorsSatisfyThePencil) {
     const cdouble l = cont.eigenvalues()(j);
     const VectorXcd r = (l * p.a.cast<cdouble>() + p.b.cast<cdouble>()) * x.col(j);
     EXPECT_LT(r.norm() / ((std::abs(l) * p.a.norm() + p.b.norm()) * x.col(j).norm()), 1e-12);
-    if (cont.pair_member(static_cast<int>(j)) == 1) {
+    if (cont.pair_members()[static_cast<std::size_t>(j)] == 1) {
       EXPECT_GT(l.imag(), 0.0);
       EXPECT_EQ(cont.eigenvalues()(j + 1), std::conj(l));
     }
@@ -211,7 +216,8 @@ TEST(PencilContinuation, AParabolaFollowsRealNearDoubleRoots) {
   const MatrixXd m = twin(m1), c = twin(c1), dc = 0.001 * twin(c1);
   PencilContinuation cont = started(state_pencil(m, c, k));
   int real_roots = 0;
-  for (int j = 0; j < cont.size(); ++j) real_roots += cont.pair_member(j) == 0;
+  for (int j = 0; j < cont.size(); ++j)
+    real_roots += cont.pair_members()[static_cast<std::size_t>(j)] == 0;
   ASSERT_GE(real_roots, 4) << "the structure must have real double roots";
   for (int step = 1; step <= 30; ++step) {
     const Pencil p = state_pencil(m, c + step * dc, k);
@@ -272,7 +278,7 @@ TEST(PencilContinuation, RefusesInfiniteRootsAndMisuse) {
   RealGeneralizedEigenSolver qz;
   ASSERT_EQ(solve_pencil(qz, p.a, p.b, true), EigenStatus::ok);
   PencilContinuation cont;
-  EXPECT_FALSE(cont.start(qz, p.a));
+  EXPECT_FALSE(cont.start(qz));
   EXPECT_EQ(cont.status(), ContinuationStatus::not_started);
   EXPECT_THROW(cont.compute(p.a, p.b), std::logic_error);
 }
@@ -291,12 +297,12 @@ Pencil meeting_roots(double t) {
 // pair within the continuation (no QZ), once Newton's steps are small.
 TEST(PencilContinuation, MergesTwoRealRootsIntoAPair) {
   PencilContinuation cont = started(meeting_roots(1e-10));
-  ASSERT_EQ(cont.pair_member(0), 0);
-  ASSERT_EQ(cont.pair_member(1), 0);
+  ASSERT_EQ(cont.pair_members()[0], 0);
+  ASSERT_EQ(cont.pair_members()[1], 0);
   const Pencil next = meeting_roots(-1e-10);
   ASSERT_EQ(cont.compute(next.a, next.b), ContinuationStatus::converged);
-  EXPECT_EQ(cont.pair_member(0), 1);
-  EXPECT_EQ(cont.pair_member(1), -1);
+  EXPECT_EQ(cont.pair_members()[0], 1);
+  EXPECT_EQ(cont.pair_members()[1], -1);
   EXPECT_NEAR(cont.eigenvalues()(0).real(), -1.0, 1e-14);
   EXPECT_NEAR(cont.eigenvalues()(0).imag(), 1e-5, 1e-14);
   EXPECT_LE(cont.residual(), 1e-14);
@@ -306,23 +312,30 @@ TEST(PencilContinuation, MergesTwoRealRootsIntoAPair) {
 // that has two real roots at the next parameter: split within the continuation.
 TEST(PencilContinuation, SplitsANearRealPairIntoTwoRealRoots) {
   PencilContinuation cont = started(meeting_roots(-1e-15));
-  ASSERT_EQ(cont.pair_member(0), 1);
+  ASSERT_EQ(cont.pair_members()[0], 1);
   const Pencil next = meeting_roots(1e-15);
   ASSERT_EQ(cont.compute(next.a, next.b), ContinuationStatus::converged);
-  EXPECT_EQ(cont.pair_member(0), 0);
-  EXPECT_EQ(cont.pair_member(1), 0);
+  EXPECT_EQ(cont.pair_members()[0], 0);
+  EXPECT_EQ(cont.pair_members()[1], 0);
   const double hi = std::max(cont.eigenvalues()(0).real(), cont.eigenvalues()(1).real());
   const double lo = std::min(cont.eigenvalues()(0).real(), cont.eigenvalues()(1).real());
   EXPECT_NEAR(hi, -1.0 + std::sqrt(1e-15), 1e-15);
   EXPECT_NEAR(lo, -1.0 - std::sqrt(1e-15), 1e-15);
   EXPECT_EQ(cont.eigenvalues()(0).imag(), 0.0);
   EXPECT_LE(cont.residual(), 1e-14);
-  // The same at a pair's distance from the axis that is not rounding's (1e-5): a split
-  // needs Newton's steps to be small first, so the first step's real block is refused and the
-  // caller's QZ decides.
+  // The same at a pair's distance from the axis that is not rounding's (1e-5): the split
+  // waits for a small Newton step (the first step's block is the iterate's, not yet the
+  // pencil's), then gives the two real roots.
   PencilContinuation far = started(meeting_roots(-1e-10));
   const Pencil across = meeting_roots(1e-10);
-  EXPECT_EQ(far.compute(across.a, across.b), ContinuationStatus::not_converged);
+  ASSERT_EQ(far.compute(across.a, across.b), ContinuationStatus::converged);
+  EXPECT_GE(far.iterations(), 2);
+  EXPECT_EQ(far.pair_members()[0], 0);
+  EXPECT_EQ(far.pair_members()[1], 0);
+  EXPECT_NEAR(std::max(far.eigenvalues()(0).real(), far.eigenvalues()(1).real()), -1.0 + 1e-5,
+              1e-15);
+  EXPECT_NEAR(std::min(far.eigenvalues()(0).real(), far.eigenvalues()(1).real()), -1.0 - 1e-5,
+              1e-15);
 }
 
 // The cheaper seed, the standard eigenproblem of -A^-1 B (dgeev): once polished by compute()
@@ -338,7 +351,8 @@ TEST(PencilContinuation, StartsFromTheStandardEigenproblem) {
   EXPECT_LT(worst_root_error(cont.eigenvalues(), qz_roots(p)), 1e-12);
   EXPECT_LE(cont.residual(), PencilContinuation::residual_tolerance_default);
   int pairs = 0;
-  for (int j = 0; j < cont.size(); ++j) pairs += cont.pair_member(j) == 1;
+  for (int j = 0; j < cont.size(); ++j)
+    pairs += cont.pair_members()[static_cast<std::size_t>(j)] == 1;
   EXPECT_EQ(pairs, 12);  // lightly damped: every root in a pair
   // And it continues from there like a QZ seed.
   c *= 1.01;
@@ -355,4 +369,4 @@ TEST(PencilContinuation, StartsFromTheStandardEigenproblem) {
 }
 
 }  // namespace
-}  // namespace dynalist::numeric
+}  // namespace dynalist::hunt

@@ -1,0 +1,1 @@
+dynalist_module(continuation dynalist_numeric)

@@ -1,0 +1,52 @@
+// VehicleModel: segments 1-3 of the TVS car at one speed, and its roots as hunting modes.
+#include "hunt/vehicle_model.hpp"
+
+#include <cmath>
+
+#include "diag/diagnostic.hpp"
+#include "numeric/segments.hpp"
+
+namespace dynalist::hunt {
+
+VehicleModel::VehicleModel(Vehicle vehicle, int keep)
+    : vehicle_(std::move(vehicle)),
+      keep_(keep < 0 ? truck_free_modes : keep),
+      edit_(build_edit(keep)),
+      synthesis_(build_synthesis(vehicle_)) {
+  diag::Sink sink;
+  body_ = numeric::compute_component_modes(build_body(vehicle_), deck::Origins{}, sink);
+}
+
+numeric::SynthesisResult VehicleModel::synthesize(double speed) const {
+  diag::Sink sink;
+  const deck::Origins none;
+  std::vector<numeric::ComponentData> file;
+  file.reserve(2);
+  file.push_back(numeric::compute_component_modes(build_truck(vehicle_, speed), none, sink));
+  file.push_back(body_);
+  const auto edited = numeric::edit_modes(file, edit_, none, sink);
+  return numeric::synthesize(edited, synthesis_, none, sink);
+}
+
+std::vector<ModeSample> hunting_modes(const std::vector<numeric::Root>& roots) {
+  std::vector<ModeSample> out;
+  for (const auto& root : roots) {
+    // The real form gives exact conjugates and exactly real roots; the complex one leaves
+    // rounding-level imaginary parts on real roots: those count as real.
+    const double im = root.lambda.imag();
+    const bool real = std::abs(im) <= 1e-12 * std::abs(root.lambda);
+    if (!real && im < 0) continue;
+    ModeSample m;
+    m.lambda = real ? cdouble(root.lambda.real(), 0.0) : root.lambda;
+    m.shape = root.eigenvector;
+    m.dominant = root.dominant;
+    out.push_back(std::move(m));
+  }
+  return out;
+}
+
+std::vector<ModeSample> VehicleModel::solve(double speed) const {
+  return hunting_modes(synthesize(speed).roots);
+}
+
+}  // namespace dynalist::hunt

@@ -1,0 +1,42 @@
+// The vehicle as the sweep solves it at one speed, by QZ as DYNALIST would: segment 1 for the
+// truck at that speed (the body's modes do not depend on it and are computed once), segment 2
+// keeping the chosen truck modes, segment 3 coupling front truck, body and rear truck.
+#pragma once
+
+#include <vector>
+
+#include "hunt/modes.hpp"
+#include "hunt/vehicle.hpp"
+#include "numeric/component_data.hpp"
+#include "numeric/results.hpp"
+
+namespace dynalist::hunt {
+
+class VehicleModel {
+ public:
+  // keep: truck modes kept (1..12), < 0 for all 12.
+  VehicleModel(Vehicle vehicle, int keep);
+
+  // Segments 1-3 at one speed (thread-safe: const, no shared mutable state).
+  numeric::SynthesisResult synthesize(double speed) const;
+  // The roots as hunting modes: one member of each conjugate pair (imag >= 0), real roots.
+  std::vector<ModeSample> solve(double speed) const;
+
+  const Vehicle& vehicle() const { return vehicle_; }
+  int keep() const { return keep_; }
+  const numeric::ComponentData& body_modes() const { return body_; }
+  const deck::Segment2& edit_step() const { return edit_; }
+  const deck::Segment3& synthesis_step() const { return synthesis_; }
+
+ private:
+  Vehicle vehicle_;
+  int keep_;
+  numeric::ComponentData body_;  // the body has no speed-dependent terms: segment 1 once
+  deck::Segment2 edit_;
+  deck::Segment3 synthesis_;
+};
+
+// A synthesis's roots (in print order) as hunting modes (see VehicleModel::solve).
+std::vector<ModeSample> hunting_modes(const std::vector<numeric::Root>& roots);
+
+}  // namespace dynalist::hunt
