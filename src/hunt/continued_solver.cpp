@@ -40,6 +40,8 @@ struct ContinuedSolver::State {
   PencilContinuation truck, system;
   bool truck_started = false, system_started = false;
   MatrixXd truck_a, truck_b;
+  MatrixXd sys_a, sys_b;      // the system pencil, equilibrated
+  MatrixXd v, upper, lower;   // modes()'s eigenvectors and their spatial halves
   VectorXd scale;             // the system pencil's equilibration at its last fresh start
   std::vector<MatrixXd> psi;  // each instance's real mode basis at the last speed
   double last_speed = NAN, previous_speed = NAN, earlier_speed = NAN;
@@ -53,7 +55,7 @@ struct ContinuedSolver::State {
   void truck_modes(double speed);
   bool carry_modes(const numeric::Assembled<double>& sys);
   std::optional<std::vector<ModeSample>> solve(double speed);
-  std::vector<ModeSample> modes(const numeric::Assembled<double>& sys) const;
+  std::vector<ModeSample> modes(const numeric::Assembled<double>& sys);
 };
 
 void ContinuedSolver::State::set_steps(double speed) {
@@ -154,13 +156,15 @@ std::optional<std::vector<ModeSample>> ContinuedSolver::State::solve(double spee
   bool ok = false;
   if (system_started && system.size() == sys.a.rows() && psi.size() == basis.size() &&
       carry_modes(sys)) {
-    ok = continue_from_last(system, scale.asDiagonal() * sys.a * scale.asDiagonal(),
-                            scale.asDiagonal() * sys.b * scale.asDiagonal());
+    sys_a.noalias() = scale.asDiagonal() * sys.a * scale.asDiagonal();
+    sys_b.noalias() = scale.asDiagonal() * sys.b * scale.asDiagonal();
+    ok = continue_from_last(system, sys_a, sys_b);
   }
   if (!ok) {
-    MatrixXd a = sys.a, b = sys.b;
-    scale = numeric::equilibrate(a, b);
-    ok = system_started = start(system, a, b);
+    sys_a = sys.a;
+    sys_b = sys.b;
+    scale = numeric::equilibrate(sys_a, sys_b);
+    ok = system_started = start(system, sys_a, sys_b);
   }
   psi = std::move(basis);
   if (!ok) return std::nullopt;
@@ -169,15 +173,15 @@ std::optional<std::vector<ModeSample>> ContinuedSolver::State::solve(double spee
 
 // The roots with their eigenvectors rebuilt on the spatial coordinates as segment 3 rebuilds
 // them (numeric/assembly.hpp), in its print order, as VehicleModel::solve gives them.
-std::vector<ModeSample> ContinuedSolver::State::modes(const numeric::Assembled<double>& sys) const {
-  const MatrixXd v = scale.asDiagonal() * system.packed_eigenvectors();
-  MatrixXd upper, lower;
+std::vector<ModeSample> ContinuedSolver::State::modes(const numeric::Assembled<double>& sys) {
+  v.noalias() = scale.asDiagonal() * system.packed_eigenvectors();
   numeric::spatial_halves(*coupling, sys, v, upper, lower);
   const VectorXcd& values = system.eigenvalues();
   const std::vector<int>& member = system.pair_members();
   const double largest = values.cwiseAbs().maxCoeff();
   std::vector<numeric::Root> roots;
   for (const int j : numeric::print_order({values.data(), values.data() + values.size()})) {
+    if (!is_hunting_mode(values(j))) continue;  // a conjugate the modes leave out
     numeric::Root& r = roots.emplace_back();
     r.lambda = values(j);
     const bool zero = std::abs(r.lambda) <= 1e-10 * largest;  // a rigid-body root: see rebuild()

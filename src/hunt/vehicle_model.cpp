@@ -28,16 +28,26 @@ numeric::SynthesisResult VehicleModel::synthesize(double speed) const {
   return numeric::synthesize(edited, synthesis_, none, sink);
 }
 
+namespace {
+
+// The real form gives exact conjugates and exactly real roots; the complex one leaves
+// rounding-level imaginary parts on real roots: those count as real.
+bool counts_as_real(cdouble lambda) {
+  return std::abs(lambda.imag()) <= 1e-12 * std::abs(lambda);
+}
+
+}  // namespace
+
+bool is_hunting_mode(cdouble lambda) {
+  return lambda.imag() >= 0 || counts_as_real(lambda);
+}
+
 std::vector<ModeSample> hunting_modes(const std::vector<numeric::Root>& roots) {
   std::vector<ModeSample> out;
   for (const auto& root : roots) {
-    // The real form gives exact conjugates and exactly real roots; the complex one leaves
-    // rounding-level imaginary parts on real roots: those count as real.
-    const double im = root.lambda.imag();
-    const bool real = std::abs(im) <= 1e-12 * std::abs(root.lambda);
-    if (!real && im < 0) continue;
+    if (!is_hunting_mode(root.lambda)) continue;
     ModeSample m;
-    m.lambda = real ? cdouble(root.lambda.real(), 0.0) : root.lambda;
+    m.lambda = counts_as_real(root.lambda) ? cdouble(root.lambda.real(), 0.0) : root.lambda;
     m.shape = root.eigenvector;
     m.dominant = root.dominant;
     out.push_back(std::move(m));

@@ -36,7 +36,9 @@ class VehicleModel {
   deck::Segment3 synthesis_;
 };
 
-// A synthesis's roots (in print order) as hunting modes (see VehicleModel::solve).
+// A synthesis's roots (in print order) as hunting modes (see VehicleModel::solve): those for
+// which is_hunting_mode() holds, a root whose imaginary part is at rounding level as real.
 std::vector<ModeSample> hunting_modes(const std::vector<numeric::Root>& roots);
+bool is_hunting_mode(cdouble lambda);
 
 }  // namespace dynalist::hunt

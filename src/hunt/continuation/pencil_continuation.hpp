@@ -17,9 +17,13 @@
 // (overdamped modes meeting on the real axis, or leaving it) changes its columns' packing with
 // them, but only once the steps are small (a first iterate's error can exceed a pair's
 // imaginary part). It reports not_converged rather than guess; the caller then starts afresh.
+//
+// pencil_continuation.cpp holds the iteration, root_groups.cpp the groups' steps.
 #pragma once
 
+#include <boost/container/static_vector.hpp>
 #include <complex>
+#include <span>
 #include <vector>
 
 #include "numeric/eigen_bridge.hpp"
@@ -81,6 +85,8 @@ class PencilContinuation {
   // whose rounding makes its roots complex.
   static constexpr double real_cluster_gap = 1e-4;
   static constexpr double residual_tolerance_default = 1e-12;
+  // A group of more columns than this (not met on a vehicle) makes compute() give up.
+  static constexpr int max_group = 16;
 
   void set_max_iterations(int n) { max_iterations_ = n; }
   void set_residual_tolerance(double t) { residual_tolerance_ = t; }
@@ -92,42 +98,54 @@ class PencilContinuation {
     bool pair;
     Eigen::Index width() const { return pair ? 2 : 1; }
   };
-  std::vector<Block> blocks() const;
-  static std::vector<Eigen::Index> columns(const std::vector<Block>& group);
-  // A group's matrices (at most max_group columns) live on the stack: they are formed for
-  // every group at every Newton step.
-  static constexpr int max_group = 16;
+  using Group = std::span<const Block>;
+  // A group's columns and matrices live on the stack: they are formed for every group at
+  // every Newton step.
+  using Columns = boost::container::static_vector<Eigen::Index, max_group>;
   template <class S>
   using GroupMatrix = Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic, 0, max_group, max_group>;
-  // rows x cols (cols at most max_group) of slot 0 or 1 of the work space, and m's columns
-  // `cols` copied there.
-  Eigen::Map<MatrixXd> work(Eigen::Index rows, Eigen::Index cols, std::size_t slot);
-  Eigen::Map<MatrixXd> gathered(const MatrixXd& m, const std::vector<Eigen::Index>& cols,
-                                std::size_t slot = 0);
-  void transform_columns(MatrixXd& m, const std::vector<Eigen::Index>& cols,
-                         const GroupMatrix<double>& t);
-  void transform_rows(MatrixXd& m, const std::vector<Eigen::Index>& rows,
-                      const GroupMatrix<double>& t);
+  template <class S>
+  using GroupVector = Eigen::Matrix<S, Eigen::Dynamic, 1, 0, max_group, 1>;
+
+  // pencil_continuation.cpp
   bool seed();  // after X, the values and the packing are set
   bool newton(const MatrixXd& a, const MatrixXd& b);
-  void form_groups();
-  bool diagonalise(const std::vector<Block>& group);
-  double correction();  // F, returns max |F_ij|
-  void measure_residual(double norm_a, double norm_b);
-  void align(MatrixXd& older);
   void predict(double r, double q);
+  void measure_residual(double norm_a, double norm_b);
   void normalise_columns();
 
-  MatrixXd x_, p_, q_, e_, f_;
+  // root_groups.cpp
+  const std::vector<Block>& blocks();  // of the current packing
+  void form_groups();
+  std::size_t group_count() const { return group_start_.size() - 1; }
+  Group group(std::size_t g) const;
+  bool diagonalise(Group group);
+  static bool small_eigen(const GroupMatrix<double>& h, GroupMatrix<double>& t,
+                          GroupVector<cdouble>& values);
+  double correction();  // F, returns max |F_ij|
+  void align(MatrixXd& older);
+  // rows x cols of slot 0 or 1 of the work space; m's columns `cols` copied there.
+  Eigen::Map<MatrixXd> work(Eigen::Index rows, Eigen::Index cols, std::size_t slot);
+  Eigen::Map<MatrixXd> gathered(const MatrixXd& m, const Columns& cols, std::size_t slot);
+  void transform_columns(MatrixXd& m, const Columns& cols, const GroupMatrix<double>& t);
+  void transform_rows(MatrixXd& m, const Columns& rows, const GroupMatrix<double>& t);
+
+  MatrixXd x_, p_, q_, e_, f_, product_, changed_rows_;
   VectorXcd values_;
   std::vector<int> member_;
-  std::vector<std::vector<Block>> groups_;  // of the last Newton step
-  std::vector<int> group_of_;               // per column
-  Eigen::PartialPivLU<MatrixXd> lu_;
-  std::vector<double> work_;         // gathered()'s
-  MatrixXd x_previous_, x_earlier_;  // the solutions before the last, for the prediction
+  MatrixXd x_last_;  // the solution compute() started from, and its values and packing
+  VectorXcd values_last_;
+  std::vector<int> member_last_;
+  MatrixXd x_previous_, x_earlier_;  // the solutions before it, for the prediction
   bool have_previous_ = false, have_earlier_ = false;
-  bool seeded_ = false;             // the next compute() polishes a seed
+  Eigen::PartialPivLU<MatrixXd> lu_;
+  std::vector<Block> blocks_;             // blocks()'s
+  std::vector<Block> grouped_;            // every block, group after group (form_groups)
+  std::vector<std::size_t> group_start_;  // group g: grouped_[group_start_[g], [g + 1])
+  std::vector<std::size_t> label_;        // form_groups()'s work
+  std::vector<int> group_of_;             // per column
+  std::vector<double> work_;              // work()'s
+  bool seeded_ = false;                   // the next compute() polishes a seed
   bool steps_small_ = false;        // the last Newton step was small: E's blocks are the pencil's
   bool deferred_ = false;           // a group's change of packing left for a later step
   bool structure_changed_ = false;  // a change of packing in this compute()
