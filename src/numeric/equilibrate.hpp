@@ -7,6 +7,10 @@
 // Why: the TVS car mixes 60-slug wheelsets with a 1.85E6 slug-ft^2 body; unequilibrated
 // QZ loses about four digits on the worst-conditioned roots, equilibrated it keeps the
 // real and complex forms within 1e-12 of each other.
+// Why not LAPACK's balancing (dggbal, dggevx with BALANC='S'): Ward's scaling is two-sided
+// (D_l A D_r), not a congruence, and on the 1e-12..1e12 hostile deck it leaves residuals of
+// 1.5e-5 where this one leaves under 1e-8; it also changes the printed digits of the
+// rigid-body roots of legacy/fig1 and fig3.
 #pragma once
 
 #include <cmath>

@@ -10,10 +10,6 @@
 #include <type_traits>
 #include <utility>
 
-#if defined(__GLIBC__)
-#include <malloc.h>
-#endif
-
 #include "numeric/assembly.hpp"
 #include "numeric/column_blocks.hpp"
 #include "numeric/coupling.hpp"
@@ -110,15 +106,6 @@ void solve_and_fill(const Coupling& cp, Assembled<S>& sys, const SynthesisOption
   // (lambda A + B) w = 0 is LAPACK's B w = lambda (-A) w (state_form.hpp's solve_pencil).
   sys.a = -sys.a;
   Solver solver;
-#if defined(__GLIBC__)
-  // The reading, segments 1-2 and the assembly leave freed pages in the heap that glibc keeps;
-  // a large solve is the job's peak, so they go back to the kernel first (measured: the 50-car
-  // keep-6 train's peak RSS 30.5 -> 28.7 MB, the 50-car one's 62.5 -> 61.3 MB; N = 20 the
-  // same to the run-to-run spread; the time it takes is within the spread too). Only for the
-  // large pencils: a sweep solves small ones by the thousand and keeps its freed memory on
-  // purpose (hunt/sweep.cpp).
-  if (reassemble) malloc_trim(0);
-#endif
   const EigenStatus st = solver.compute(std::move(sys.b), std::move(sys.a), true);
   sys.a = EigenMatrix<S>();
   sys.b = EigenMatrix<S>();
