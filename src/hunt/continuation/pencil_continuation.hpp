@@ -120,8 +120,6 @@ class PencilContinuation {
   std::size_t group_count() const { return group_start_.size() - 1; }
   Group group(std::size_t g) const;
   bool diagonalise(Group group);
-  static bool small_eigen(const GroupMatrix<double>& h, GroupMatrix<double>& t,
-                          GroupVector<cdouble>& values);
   double correction();  // F, returns max |F_ij|
   void align(MatrixXd& older);
   // rows x cols of slot 0 or 1 of the work space; m's columns `cols` copied there.

@@ -29,48 +29,7 @@ bool within(cdouble a, cdouble b, double gap) {
   return std::norm(a - b) <= gap * gap * std::max(std::norm(a), std::norm(b));
 }
 
-// A unit-free eigenvector of the real 2 x 2 h for its eigenvalue l: (h - l I) v = 0 gives
-// v = (h01, l - h00) or (l - h11, h10), whichever is longer; e_j when both are zero (h = l I).
-Eigen::Vector2cd eigenvector_2x2(const Eigen::Matrix2d& h, cdouble l, int j) {
-  const Eigen::Vector2cd a(h(0, 1), l - h(0, 0)), b(l - h(1, 1), h(1, 0));
-  if (a.squaredNorm() == 0.0 && b.squaredNorm() == 0.0) return Eigen::Vector2cd::Unit(j);
-  return a.squaredNorm() >= b.squaredNorm() ? a : b;
-}
-
 }  // namespace
-
-// The real eigendecomposition h T = T D in LAPACK's packing, each pair's positive member
-// first: Eigen's EigenSolver (its pseudo-eigenvectors), and for a 2 x 2 block (a single pair's,
-// the common case) the same in closed form. False if the solver fails.
-bool PencilContinuation::small_eigen(const GroupMatrix<double>& h, GroupMatrix<double>& t,
-                                     GroupVector<cdouble>& values) {
-  if (h.rows() != 2) {
-    const Eigen::EigenSolver<GroupMatrix<double>> es(h);
-    if (es.info() != Eigen::Success) return false;
-    t = es.pseudoEigenvectors();
-    values = es.eigenvalues();
-    return t.allFinite() && values.allFinite();
-  }
-  const Eigen::Matrix2d h2 = h;
-  const double mean = 0.5 * h2.trace(), half = 0.5 * (h2(0, 0) - h2(1, 1));
-  const double discriminant = half * half + h2(0, 1) * h2(1, 0);
-  values.resize(2);
-  t.resize(2, 2);
-  if (discriminant < 0.0) {
-    values(0) = cdouble(mean, std::sqrt(-discriminant));
-    values(1) = std::conj(values(0));
-    const Eigen::Vector2cd v = eigenvector_2x2(h2, values(0), 0);
-    t.col(0) = v.real();
-    t.col(1) = v.imag();
-  } else {
-    const double root = std::sqrt(discriminant);
-    for (int j = 0; j < 2; ++j) {
-      values(j) = mean + (j == 0 ? root : -root);
-      t.col(j) = eigenvector_2x2(h2, values(j), j).real();
-    }
-  }
-  return t.allFinite() && values.allFinite();
-}
 
 const std::vector<PencilContinuation::Block>& PencilContinuation::blocks() {
   blocks_.clear();
@@ -192,9 +151,11 @@ bool PencilContinuation::diagonalise(Group group) {
       return true;
     }
   }
-  GroupMatrix<double> t;
-  GroupVector<cdouble> values;
-  if (!small_eigen(h, t, values)) return false;
+  const Eigen::EigenSolver<GroupMatrix<double>> solver(h);
+  if (solver.info() != Eigen::Success) return false;
+  GroupMatrix<double> t = solver.pseudoEigenvectors();
+  const GroupVector<cdouble>& values = solver.eigenvalues();
+  if (!t.allFinite() || !values.allFinite()) return false;
   boost::container::static_vector<int, max_group> member(static_cast<std::size_t>(k), 0);
   bool changed = false, adjacent = true;
   for (Eigen::Index i = 0; i < k; ++i) {
@@ -239,10 +200,9 @@ bool PencilContinuation::diagonalise(Group group) {
     }
     if (pair) ++i;
   }
-  const GroupMatrix<double> inverse =
-      k == 2 ? GroupMatrix<double>(Eigen::Matrix2d(t).inverse()) : GroupMatrix<double>(t.inverse());
-  auto norm1 = [](const GroupMatrix<double>& m) { return m.cwiseAbs().colwise().sum().maxCoeff(); };
-  if (!(1.0 / (norm1(t) * norm1(inverse)) > 1e-12)) return false;  // 1-norm rcond
+  const Eigen::PartialPivLU<GroupMatrix<double>> lu(t);
+  if (!(lu.rcond() > 1e-12)) return false;
+  const GroupMatrix<double> inverse = lu.inverse();
   transform_columns(x_, cols, t);
   transform_columns(e_, cols, t);
   transform_rows(e_, cols, inverse);
@@ -328,9 +288,7 @@ void PencilContinuation::align(MatrixXd& older) {
       return c;
     };
     const GroupMatrix<cdouble> gram = complex_gram(oo), cross = complex_gram(ol);
-    const GroupMatrix<cdouble> r =
-        m == 2 ? GroupMatrix<cdouble>(Eigen::Matrix2cd(gram).inverse() * cross)
-               : GroupMatrix<cdouble>(gram.partialPivLu().solve(cross));
+    const GroupMatrix<cdouble> r = Eigen::PartialPivLU<GroupMatrix<cdouble>>(gram).solve(cross);
     if (!r.allFinite()) continue;
     // R acting on the columns (u, v) as complex numbers do: blocks [[Re, Im], [-Im, Re]].
     GroupMatrix<double> t(w * m, w * m);
