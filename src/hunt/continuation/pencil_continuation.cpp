@@ -93,7 +93,7 @@ void PencilContinuation::change_coordinates(Eigen::Index first, const MatrixXd& 
   }
   for (MatrixXd* x : {&x_, &x_previous_, &x_earlier_}) {
     if ((x == &x_previous_ && !have_previous_) || (x == &x_earlier_ && !have_earlier_)) continue;
-    changed_rows_ = s.lazyProduct(x->middleRows(first, m));
+    changed_rows_.noalias() = s * x->middleRows(first, m);
     x->middleRows(first, m) = changed_rows_;
   }
 }

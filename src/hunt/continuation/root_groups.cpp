@@ -200,9 +200,10 @@ bool PencilContinuation::diagonalise(Group group) {
     }
     if (pair) ++i;
   }
-  const Eigen::PartialPivLU<GroupMatrix<double>> lu(t);
-  if (!(lu.rcond() > 1e-12)) return false;
-  const GroupMatrix<double> inverse = lu.inverse();
+  const GroupMatrix<double> inverse = Eigen::PartialPivLU<GroupMatrix<double>>(t).inverse();
+  // The 1-norm reciprocal condition of T, exactly: the inverse is at hand.
+  auto norm1 = [](const GroupMatrix<double>& m) { return m.cwiseAbs().colwise().sum().maxCoeff(); };
+  if (!(1.0 / (norm1(t) * norm1(inverse)) > 1e-12)) return false;
   transform_columns(x_, cols, t);
   transform_columns(e_, cols, t);
   transform_rows(e_, cols, inverse);
