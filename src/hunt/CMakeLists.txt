@@ -1,1 +1,1 @@
-dynalist_module(hunt dynalist_json nlohmann_json::nlohmann_json Threads::Threads)
+dynalist_module(hunt dynalist_json dynalist_io Boost::headers nlohmann_json::nlohmann_json Threads::Threads)

@@ -1,12 +1,12 @@
 // `dynalist deck VEHICLE.json --speed V -o DECK`: the card deck a 1974 engineer would have
 // punched for the vehicle at one speed (built by build_run, punched by json::run_to_deck).
 #include <cmath>
-#include <fstream>
 #include <ostream>
 
 #include "diag/diagnostic.hpp"
 #include "hunt/hunt.hpp"
 #include "hunt/vehicle_file.hpp"
+#include "io/checked_file.hpp"
 #include "json/model_json.hpp"
 
 namespace dynalist::hunt {
@@ -19,21 +19,20 @@ int run_deck_from_vehicle(const DeckFromVehicleOptions& o, std::ostream& err) {
       sink.error(cli, "--speed must be a positive speed in ft/s (the creep damping is 2f/V)");
     }
     if (o.keep < 1 || o.keep > truck_free_modes) {
-      sink.error(cli, "--keep: a truck has 12 modes: keep 1 to 12 of them");
+      sink.error(cli, "--keep " + std::to_string(o.keep) + ": a truck has " +
+                          std::to_string(truck_free_modes) + " modes: keep 1 to " +
+                          std::to_string(truck_free_modes) + " of them");
     }
     const Vehicle v = read_vehicle_file(o.vehicle_path, sink);
     sink.throw_if_errors();
-    const std::string text = json::run_to_deck(build_run(v, o.speed, o.keep, o.vehicle_path));
-    std::ofstream out(o.out, std::ios::binary);
-    out << text;
-    out.close();
-    if (!out) {
-      sink.error({o.out, 0, 0, {}}, "cannot write the deck");
-      sink.throw_if_errors();
-    }
+    io::write_file(o.out, json::run_to_deck(build_run(v, o.speed, o.keep, o.vehicle_path)));
     diag::print(err, sink.all());
     return 0;
   } catch (const diag::InputError&) {
+    diag::print(err, sink.all());
+    return 2;
+  } catch (const io::FileError& e) {
+    sink.error({e.path().string(), 0, 0, {}}, "cannot write the deck: " + e.message());
     diag::print(err, sink.all());
     return 2;
   } catch (const std::exception& e) {

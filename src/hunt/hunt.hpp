@@ -5,39 +5,42 @@
 #pragma once
 
 #include <iosfwd>
+#include <optional>
 #include <string>
 
+#include "hunt/analysis.hpp"
 #include "hunt/result.hpp"
+#include "hunt/speeds.hpp"
 #include "hunt/sweep.hpp"
+#include "hunt/vehicle.hpp"
 
 namespace dynalist::hunt {
 
+// Truck modes kept by segment 2 unless --keep says otherwise, in `hunt` and in `deck` alike:
+// all of them (the synthesis is then exact; the report's Table 9 kept 6).
+inline constexpr int default_keep = truck_free_modes;
+
 struct HuntOptions {
   std::string vehicle_path;
-  double from = 0, to = 0, step = 0;        // ft/s; from > 0, to >= from, step > 0
-  int keep = -1;                            // truck modes kept, 1..12; -1: all 12
+  SpeedRange speeds;                        // FROM > 0, TO >= FROM, STEP > 0
+  int keep = default_keep;                  // truck modes kept, 1..12
   std::string json_out, csv_out, plot_out;  // empty: not written; plot: OUT.png or OUT.svg
-  bool progress = true;  // a progress bar on stderr if it is a terminal and the sweep is slow
-  int threads = 0;       // 0: every core
+  bool progress = true;        // progress on stderr if it is a terminal and the work is slow
+  std::optional<int> threads;  // empty: every core; else >= 1
   SweepSolver solver = SweepSolver::continuation;  // qz: QZ at every speed, as in 1974
 };
 
-// Reads the vehicle, sweeps, tracks, refines the crossings, writes the outputs and prints the
-// summary on `out`; diagnostics and the progress bar go to `err`.
+// Reads the vehicle, sweeps (streaming the JSON and CSV rows), refines the crossings, draws
+// the plot and prints the summary on `out`; diagnostics, notes and progress go to `err`.
 int run_hunt(const HuntOptions& options, std::ostream& out, std::ostream& err);
 
 struct DeckFromVehicleOptions {
   std::string vehicle_path;
-  double speed = 0;  // ft/s, > 0
-  std::string out;   // the deck file
-  int keep = 6;      // truck modes kept by segment 2 (the report kept 6 for Table 9)
+  double speed = 0;         // ft/s, > 0
+  std::string out;          // the deck file
+  int keep = default_keep;  // truck modes kept by segment 2
 };
 
 int run_deck_from_vehicle(const DeckFromVehicleOptions& options, std::ostream& err);
-
-// The analysis without files: sweep, tracking, labels, refined crossings (xtol ft/s).
-HuntResult analyze(const VehicleModel& model, const std::vector<double>& speeds, int threads,
-                   const SweepProgress& progress = {}, double xtol = 1e-3,
-                   SweepSolver solver = SweepSolver::continuation);
 
 }  // namespace dynalist::hunt

@@ -1,5 +1,7 @@
+// The conventions of modes.hpp.
 #include "hunt/modes.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -15,9 +17,14 @@ std::optional<double> damping_ratio_report(cdouble lambda) {
   return lambda.real() / std::abs(lambda.imag());
 }
 
-double damping_ratio_modern(cdouble lambda) {
+double damping_ratio(cdouble lambda) {
   const double m = std::abs(lambda);
   return m == 0 ? 0.0 : -lambda.real() / m;
+}
+
+std::optional<double> time_constant(cdouble lambda) {
+  if (lambda.real() == 0) return std::nullopt;
+  return -1.0 / lambda.real();
 }
 
 double mac(const std::vector<cdouble>& a, const std::vector<cdouble>& b) {
@@ -31,6 +38,19 @@ double mac(const std::vector<cdouble>& a, const std::vector<cdouble>& b) {
   }
   if (aa == 0 || bb == 0) return 0.0;
   return std::norm(ab) / (aa * bb);
+}
+
+double noise_level(const std::vector<ModeSample>& modes) {
+  double scale = 0;
+  for (const auto& m : modes) scale = std::max(scale, std::abs(m.lambda));
+  return root_noise * scale;
+}
+
+int ModeState::stability_sign() const {
+  const double s = sigma();
+  if (s > noise) return 1;
+  if (s < -noise) return -1;
+  return 0;
 }
 
 }  // namespace dynalist::hunt

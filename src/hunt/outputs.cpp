@@ -1,13 +1,13 @@
-// JSON and CSV writers: nlohmann::json stays inside this file.
+// The streamed JSON and CSV writers: each row is formatted as its speed arrives and written
+// in blocks of about a megabyte, so neither the file's size nor the grid's decides memory.
 #include "hunt/outputs.hpp"
 
 #include <algorithm>
 #include <charconv>
-#include <cstdio>
+#include <cmath>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
-#include "hunt/modes.hpp"
+#include "io/checked_file.hpp"
 
 namespace dynalist::hunt {
 
@@ -19,144 +19,271 @@ std::string shortest(double x) {
 
 namespace {
 
-nlohmann::json point_json(double speed, const ModeSample& s) {
-  nlohmann::json p;
-  p["speed"] = speed;
-  p["real"] = s.lambda.real();
-  p["imag"] = s.lambda.imag();
-  p["frequency_hz"] = frequency_hz(s.lambda);
-  if (auto z = damping_ratio_report(s.lambda)) {
-    p["damping_ratio_report"] = *z;
-  } else {
-    p["damping_ratio_report"] = nullptr;
+// A CheckedFile written in blocks.
+class BlockFile {
+ public:
+  explicit BlockFile(const std::string& path) : file_(path) { text_.reserve(block + 4096); }
+  std::string& text() { return text_; }
+  void flush_if_full() {
+    if (text_.size() < block) return;
+    file_.write(text_);
+    text_.clear();
   }
-  p["damping_ratio"] = damping_ratio_modern(s.lambda);
-  return p;
+  void finish() {
+    file_.write(text_);
+    text_.clear();
+    file_.finish();
+  }
+
+ private:
+  static constexpr std::size_t block = 1 << 20;
+  io::CheckedFile file_;
+  std::string text_;
+};
+
+void append_number(std::string& out, double x, const char* none) {
+  if (!std::isfinite(x)) {
+    out += none;
+    return;
+  }
+  char buf[32];
+  auto res = std::to_chars(buf, buf + sizeof buf, x);
+  out.append(buf, res.ptr);
 }
 
-nlohmann::json crossing_json(const HuntResult& r, const Crossing& c) {
-  nlohmann::json j;
-  j["speed"] = c.speed;
-  j["frequency_hz"] = c.frequency_hz;
-  j["mode"] = r.labels.at(static_cast<std::size_t>(c.track));
-  j["mode_index"] = c.track + 1;
-  j["direction"] = c.destabilizing ? "destabilizing" : "restabilizing";
-  j["real"] = c.lambda.real();
-  j["imag"] = c.lambda.imag();
-  return j;
+void append_number(std::string& out, std::optional<double> x, const char* none) {
+  if (x) {
+    append_number(out, *x, none);
+  } else {
+    out += none;
+  }
 }
+
+// The values of one mode at one speed, as both outputs give them.
+struct Values {
+  cdouble lambda;
+  std::optional<double> report, tau, second;
+};
+
+Values values(const ModeState& s) {
+  Values v;
+  v.lambda = s.lead().lambda;
+  v.report = damping_ratio_report(v.lambda);
+  if (v.lambda.imag() == 0) v.tau = time_constant(v.lambda);
+  if (s.count == 2) v.second = s.roots[1].lambda.real();
+  return v;
+}
+
+class JsonWriter : public RowWriter {
+ public:
+  explicit JsonWriter(const std::string& path) : file_(path) {}
+
+  void start(const HuntResult& h) override {
+    nlohmann::ordered_json head;
+    head["format"] = "dynalist-hunt";
+    head["version"] = 2;
+    head["vehicle"] = h.vehicle_name;
+    head["truck_modes_kept"] = h.truck_modes_kept;
+    head["speeds_given_in"] = h.unit == SpeedUnit::mph ? "mph" : "ft/s";
+    head["units"] = {{"speed", "ft/s"},     {"speed_mph", "mph"},   {"real", "1/s"},
+                     {"imag", "rad/s"},     {"frequency_hz", "Hz"}, {"time_constant_s", "s"},
+                     {"second_real", "1/s"}};
+    std::string text = head.dump(2);
+    text.resize(text.size() - 2);  // without the closing "\n}": the points follow
+    file_.text() += text + ",\n  \"points\": [";
+  }
+
+  void row(double speed, double mph, const std::vector<ModeState>& modes) override {
+    std::string& o = file_.text();
+    o += rows_ == 0 ? "\n" : ",\n";
+    ++rows_;
+    o += "    {\"speed\": ";
+    append_number(o, speed, "null");
+    o += ", \"speed_mph\": ";
+    append_number(o, mph, "null");
+    o += ", \"modes\": [";
+    bool first = true;
+    for (std::size_t m = 0; m < modes.size(); ++m) {
+      if (modes[m].count == 0) continue;
+      const Values v = values(modes[m]);
+      o += first ? "\n      {\"mode\": " : ",\n      {\"mode\": ";
+      first = false;
+      o += std::to_string(m + 1);
+      o += ", \"real\": ";
+      append_number(o, v.lambda.real(), "null");
+      o += ", \"imag\": ";
+      append_number(o, v.lambda.imag(), "null");
+      o += ", \"frequency_hz\": ";
+      append_number(o, frequency_hz(v.lambda), "null");
+      o += ", \"damping_ratio\": ";
+      append_number(o, damping_ratio(v.lambda), "null");
+      o += ", \"damping_ratio_report\": ";
+      append_number(o, v.report, "null");
+      o += ", \"time_constant_s\": ";
+      append_number(o, v.tau, "null");
+      o += ", \"second_real\": ";
+      append_number(o, v.second, "null");
+      o += "}";
+    }
+    o += "]}";
+    file_.flush_if_full();
+  }
+
+  void finish(const HuntResult& r) override {
+    nlohmann::ordered_json tail;
+    tail["neutral_tolerance"] = root_noise;
+    tail["label_reference"] = {{"speed", r.reference_speed},
+                               {"speed_mph", r.reference_speed * mph_per_ft_per_s},
+                               {"kind", reference_name(r.reference_kind)}};
+    tail["modes"] = nlohmann::ordered_json::array();
+    for (std::size_t m = 0; m < r.modes.size(); ++m) tail["modes"].push_back(mode_json(r, m));
+    tail["crossings"] = nlohmann::ordered_json::array();
+    for (const auto& c : r.crossings) tail["crossings"].push_back(crossing_json(r, c));
+    tail["critical_speed"] = critical_json(r);
+    // The tail's members go after "points", at the same depth.
+    const std::string text = tail.dump(2);
+    std::string& o = file_.text();
+    o += "\n  ],\n";
+    o.append(text, 2, text.size() - 2);  // without the opening "{\n"
+    o += "\n";
+    file_.finish();
+  }
+
+ private:
+  static const char* reference_name(ReferenceKind k) {
+    switch (k) {
+      case ReferenceKind::critical_speed:
+        return "critical speed";
+      case ReferenceKind::first_speed:
+        return "first speed (unstable from below the range)";
+      case ReferenceKind::mid_range:
+        return "middle of the range";
+    }
+    return "";
+  }
+
+  static nlohmann::ordered_json number(std::optional<double> x) {
+    return x && std::isfinite(*x) ? nlohmann::ordered_json(*x) : nlohmann::ordered_json(nullptr);
+  }
+
+  static nlohmann::ordered_json frequency(const ModeRoots& r) {
+    return r.count ? number(frequency_hz(r.roots[0])) : nlohmann::ordered_json(nullptr);
+  }
+
+  static nlohmann::ordered_json mode_json(const HuntResult& r, std::size_t m) {
+    const ModeSummary& s = r.modes[m];
+    nlohmann::ordered_json j;
+    j["mode"] = m + 1;
+    j["label"] = r.names.labels.at(m);
+    j["family"] = r.names.families.at(static_cast<std::size_t>(r.names.family.at(m)));
+    const int twin = r.names.twin.at(m);
+    j["twin"] = twin >= 0 ? nlohmann::ordered_json(twin + 1) : nlohmann::ordered_json(nullptr);
+    j["first_speed"] = s.first_speed;
+    j["last_speed"] = s.last_speed;
+    j["frequency_hz_first"] = frequency(s.first);
+    const bool at_critical = r.reference_kind != ReferenceKind::mid_range;
+    j["frequency_hz_critical"] = at_critical && r.at_reference.at(m).count
+                                     ? number(frequency_hz(r.at_reference[m].lead().lambda))
+                                     : nlohmann::ordered_json(nullptr);
+    j["frequency_hz_last"] = frequency(s.last);
+    j["least_damping_ratio"] = s.oscillates ? number(s.least_damping) : number(std::nullopt);
+    j["least_damping_speed"] = s.oscillates ? number(s.least_damping_speed) : number(std::nullopt);
+    j["neutral"] = std::find(r.neutral_modes.begin(), r.neutral_modes.end(), static_cast<int>(m)) !=
+                   r.neutral_modes.end();
+    return j;
+  }
+
+  static nlohmann::ordered_json crossing_json(const HuntResult& r, const Crossing& c) {
+    nlohmann::ordered_json j;
+    j["speed"] = c.speed;
+    j["speed_mph"] = c.speed * mph_per_ft_per_s;
+    j["direction"] = c.destabilizing ? "destabilizing" : "restabilizing";
+    j["mode"] = c.mode + 1;
+    j["label"] = r.label(c.mode);
+    j["frequency_hz"] = c.frequency_hz;
+    j["real"] = c.lambda.real();
+    j["imag"] = c.lambda.imag();
+    return j;
+  }
+
+  static nlohmann::ordered_json critical_json(const HuntResult& r) {
+    if (!r.critical) return nullptr;
+    const CriticalSpeed& c = *r.critical;
+    nlohmann::ordered_json j;
+    j["speed"] = c.speed;
+    j["speed_mph"] = c.speed * mph_per_ft_per_s;
+    j["below_range"] = c.below_range;
+    j["mode"] = c.mode + 1;
+    j["label"] = r.label(c.mode);
+    j["frequency_hz"] = frequency_hz(c.lambda);
+    j["real"] = c.lambda.real();
+    j["imag"] = c.lambda.imag();
+    j["shape"] = nlohmann::ordered_json::array();
+    for (std::size_t k = 0; k < c.shape.size(); ++k) {
+      j["shape"].push_back({{"coordinate", coordinate_label(static_cast<int>(k))},
+                            {"real", c.shape[k].real()},
+                            {"imag", c.shape[k].imag()}});
+    }
+    return j;
+  }
+
+  BlockFile file_;
+  std::size_t rows_ = 0;
+};
+
+class CsvWriter : public RowWriter {
+ public:
+  explicit CsvWriter(const std::string& path) : file_(path) {}
+
+  void start(const HuntResult&) override {
+    file_.text() +=
+        "speed_ft_s,speed_mph,mode,real,imag,frequency_hz,damping_ratio,damping_ratio_report,"
+        "time_constant_s,second_real\n";
+  }
+
+  void row(double speed, double mph, const std::vector<ModeState>& modes) override {
+    std::string& o = file_.text();
+    for (std::size_t m = 0; m < modes.size(); ++m) {
+      if (modes[m].count == 0) continue;
+      const Values v = values(modes[m]);
+      append_number(o, speed, "");
+      o += ',';
+      append_number(o, mph, "");
+      o += ',';
+      o += std::to_string(m + 1);
+      o += ',';
+      append_number(o, v.lambda.real(), "");
+      o += ',';
+      append_number(o, v.lambda.imag(), "");
+      o += ',';
+      append_number(o, frequency_hz(v.lambda), "");
+      o += ',';
+      append_number(o, damping_ratio(v.lambda), "");
+      o += ',';
+      append_number(o, v.report, "");
+      o += ',';
+      append_number(o, v.tau, "");
+      o += ',';
+      append_number(o, v.second, "");
+      o += '\n';
+    }
+    file_.flush_if_full();
+  }
+
+  void finish(const HuntResult&) override { file_.finish(); }
+
+ private:
+  BlockFile file_;
+};
 
 }  // namespace
 
-std::string hunt_to_json(const HuntResult& r) {
-  nlohmann::json doc;
-  doc["vehicle"] = r.vehicle_name;
-  doc["truck_modes_kept"] = r.truck_modes_kept;
-  doc["units"] = {{"speed", "ft/s"}, {"real", "1/s"}, {"imag", "rad/s"}, {"frequency", "Hz"}};
-  doc["speeds"] = r.speeds;
-  doc["modes"] = nlohmann::json::array();
-  for (std::size_t t = 0; t < r.tracks.size(); ++t) {
-    nlohmann::json m;
-    m["mode"] = t + 1;
-    m["label"] = r.labels.at(t);
-    m["points"] = nlohmann::json::array();
-    for (const auto& p : r.tracks[t].points) {
-      m["points"].push_back(
-          point_json(r.speeds.at(static_cast<std::size_t>(p.speed_index)), p.sample));
-    }
-    doc["modes"].push_back(std::move(m));
-  }
-  doc["critical_speeds"] = nlohmann::json::array();
-  for (const auto& c : r.crossings) doc["critical_speeds"].push_back(crossing_json(r, c));
-  const Crossing* crit = critical_speed(r.crossings);
-  doc["critical_speed"] = crit ? crossing_json(r, *crit) : nlohmann::json(nullptr);
-  return doc.dump(2) + "\n";
+std::unique_ptr<RowWriter> json_writer(const std::string& path) {
+  return std::make_unique<JsonWriter>(path);
 }
 
-std::string hunt_to_csv(const HuntResult& r) {
-  struct Row {
-    int speed_index;
-    std::size_t track;
-    const ModeSample* sample;
-  };
-  std::vector<Row> rows;
-  for (std::size_t t = 0; t < r.tracks.size(); ++t) {
-    for (const auto& p : r.tracks[t].points) rows.push_back({p.speed_index, t, &p.sample});
-  }
-  std::stable_sort(rows.begin(), rows.end(), [](const Row& a, const Row& b) {
-    return a.speed_index != b.speed_index ? a.speed_index < b.speed_index : a.track < b.track;
-  });
-  std::string out = "speed,mode,label,real,imag,frequency_hz,damping_ratio_report,damping_ratio\n";
-  for (const auto& row : rows) {
-    const cdouble l = row.sample->lambda;
-    const auto z = damping_ratio_report(l);
-    out += shortest(r.speeds.at(static_cast<std::size_t>(row.speed_index)));
-    out += "," + std::to_string(row.track + 1);
-    out += ",\"" + r.labels.at(row.track) + "\"";  // labels contain commas
-    out += "," + shortest(l.real()) + "," + shortest(l.imag());
-    out += "," + shortest(frequency_hz(l));
-    out += "," + (z ? shortest(*z) : std::string());
-    out += "," + shortest(damping_ratio_modern(l));
-    out += "\n";
-  }
-  return out;
-}
-
-std::string hunt_summary(const HuntResult& r) {
-  std::ostringstream os;
-  char buf[256];
-  const double v0 = r.speeds.empty() ? 0 : r.speeds.front();
-  const double v1 = r.speeds.empty() ? 0 : r.speeds.back();
-  std::snprintf(buf, sizeof buf, "%s: %zu speeds from %g to %g ft/s, %d modes kept per truck\n",
-                r.vehicle_name.c_str(), r.speeds.size(), v0, v1, r.truck_modes_kept);
-  os << buf;
-  os << r.tracks.size() << " tracked modes\n";
-  os << "  mode  label                                           f(Hz) first  zeta first"
-        "   zeta last\n";
-  for (std::size_t t = 0; t < r.tracks.size(); ++t) {
-    const auto& a = r.tracks[t].points.front().sample.lambda;
-    const auto& b = r.tracks[t].points.back().sample.lambda;
-    auto z = [](cdouble l) {
-      auto v = damping_ratio_report(l);
-      char s[32];
-      if (v) {
-        std::snprintf(s, sizeof s, "%11.5f", *v);
-      } else {
-        std::snprintf(s, sizeof s, "%11s", "(real)");
-      }
-      return std::string(s);
-    };
-    std::snprintf(buf, sizeof buf, "  %4zu  %-46s %11.4f %11s %11s\n", t + 1, r.labels[t].c_str(),
-                  frequency_hz(a), z(a).c_str(), z(b).c_str());
-    os << buf;
-  }
-  for (std::size_t t = 0; t < r.tracks.size(); ++t) {
-    const auto& first = r.tracks[t].points.front();
-    if (first.speed_index == 0 && first.sample.lambda.real() >= 0) {
-      std::snprintf(buf, sizeof buf, "mode %zu \"%s\" is unstable already at %g ft/s\n", t + 1,
-                    r.labels[t].c_str(), v0);
-      os << buf;
-    }
-  }
-  if (r.crossings.empty()) {
-    os << "no damping ratio crosses zero in the range\n";
-  }
-  for (const auto& c : r.crossings) {
-    std::snprintf(
-        buf, sizeof buf, "zero crossing (%s): %.2f ft/s (%.2f mph), mode %d \"%s\", %.4f Hz\n",
-        c.destabilizing ? "destabilizing" : "restabilizing", c.speed, c.speed * mph_per_ft_per_s,
-        c.track + 1, r.labels[static_cast<std::size_t>(c.track)].c_str(), c.frequency_hz);
-    os << buf;
-  }
-  if (const Crossing* c = critical_speed(r.crossings)) {
-    std::snprintf(buf, sizeof buf, "critical speed: %.2f ft/s (%.2f mph), mode \"%s\", %.4f Hz\n",
-                  c->speed, c->speed * mph_per_ft_per_s,
-                  r.labels[static_cast<std::size_t>(c->track)].c_str(), c->frequency_hz);
-    os << buf;
-  } else {
-    os << "critical speed: none in the range (no mode becomes unstable)\n";
-  }
-  return os.str();
+std::unique_ptr<RowWriter> csv_writer(const std::string& path) {
+  return std::make_unique<CsvWriter>(path);
 }
 
 }  // namespace dynalist::hunt

@@ -9,12 +9,12 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
 
 #include "hunt/modes.hpp"
+#include "io/checked_file.hpp"
 
 namespace dynalist::hunt {
 
@@ -57,18 +57,28 @@ double nice_step(double span, int n) {
 // every positive value stays visible.
 std::pair<double, double> damping_range(const HuntResult& r) {
   double lo = 0, hi = 0;
-  for (const auto& t : r.tracks) {
-    for (const auto& p : t.points) {
-      if (auto z = damping_ratio_report(p.sample.lambda)) {
-        lo = std::min(lo, *z);
-        hi = std::max(hi, *z);
-      }
+  for (const auto& p : r.plot) {
+    for (std::size_t m = 0; m < p.lead.size(); ++m) {
+      if (!p.oscillatory[m]) continue;
+      const double z = *damping_ratio_report(p.lead[m]);
+      lo = std::min(lo, z);
+      hi = std::max(hi, z);
     }
   }
   lo = std::max(lo, -0.5);
   hi = std::max(hi, 0.1 * std::abs(lo));
   const double step = nice_step(hi - lo, 8);
   return {std::floor(lo / step) * step, std::ceil(hi / step + 0.3) * step};
+}
+
+// The label without its family: how the trucks move ("rear truck 20 deg ahead").
+std::string relation_of(const HuntResult& r, std::size_t m) {
+  const std::string& label = r.names.labels[m];
+  const std::string& family = r.names.families[static_cast<std::size_t>(r.names.family[m])];
+  if (label.size() > family.size() + 2 && label.compare(0, family.size(), family) == 0) {
+    return label.substr(family.size() + 2);
+  }
+  return {};
 }
 
 }  // namespace
@@ -81,88 +91,96 @@ PlotFiles make_plot(const HuntResult& r, const std::string& image_path) {
   }
   PlotFiles p;
   p.image_path = image_path;
-  fs::path base = image;
-  base.replace_extension();
-  p.script_path = base.string() + ".gp";
-  p.data_path = base.string() + ".dat";
+  p.script_path = image_path + ".gp";
+  p.data_path = image_path + ".dat";
   const std::string image_name = image.filename().string();
   const std::string data_name = fs::path(p.data_path).filename().string();
+  const std::size_t modes = r.modes.size();
 
-  // ---- data: one block per mode (gnuplot `index`), NaN where a root is real ----
+  // ---- data: one block per mode (gnuplot `index`), NaN where the mode does not oscillate ----
   std::ostringstream d;
   d << "# Hunting analysis of " << r.vehicle_name << ", written by dynalist hunt\n"
     << "# columns: speed_ft_s damping_ratio_report(sigma/|omega|) frequency_hz speed_mph\n"
-    << "# one block per tracked mode (two blank lines apart); NaN: real root (no frequency)\n";
-  for (std::size_t t = 0; t < r.tracks.size(); ++t) {
-    if (t) d << "\n\n";
-    d << "# mode " << t + 1 << ": " << r.labels[t] << "\n";
-    for (const auto& pt : r.tracks[t].points) {
-      const double v = r.speeds.at(static_cast<std::size_t>(pt.speed_index));
-      const auto z = damping_ratio_report(pt.sample.lambda);
-      d << num(v) << ' ' << (z ? num(*z) : "NaN") << ' '
-        << (z ? num(frequency_hz(pt.sample.lambda)) : "NaN") << ' ' << num(v * mph_per_ft_per_s)
+    << "# one block per mode (two blank lines apart), at " << r.plot.size() << " of the "
+    << r.speed_count << " speeds; NaN: real roots (no frequency)\n";
+  for (std::size_t m = 0; m < modes; ++m) {
+    if (m) d << "\n\n";
+    d << "# mode " << m + 1 << ": " << r.names.labels[m] << "\n";
+    for (const auto& pt : r.plot) {
+      const bool osc = m < pt.lead.size() && pt.oscillatory[m];
+      d << num(pt.speed) << ' ' << (osc ? num(*damping_ratio_report(pt.lead[m])) : "NaN") << ' '
+        << (osc ? num(frequency_hz(pt.lead[m])) : "NaN") << ' ' << num(pt.speed * mph_per_ft_per_s)
         << '\n';
     }
   }
   p.data = d.str();
 
   // ---- script ----
-  // Only oscillatory modes are drawn: a real root has no frequency and no ratio sigma/|omega|.
+  // Only oscillating modes are drawn: real roots have no frequency and no ratio sigma/|omega|.
   std::vector<std::size_t> drawn;
-  for (std::size_t t = 0; t < r.tracks.size(); ++t) {
-    for (const auto& pt : r.tracks[t].points) {
-      if (damping_ratio_report(pt.sample.lambda)) {
-        drawn.push_back(t);
-        break;
-      }
+  double fmax = 0;
+  std::vector<double> flo(modes, 1e300), fhi(modes, 0);
+  for (const auto& pt : r.plot) {
+    for (std::size_t m = 0; m < pt.lead.size(); ++m) {
+      if (!pt.oscillatory[m]) continue;
+      const double f = frequency_hz(pt.lead[m]);
+      flo[m] = std::min(flo[m], f);
+      fhi[m] = std::max(fhi[m], f);
+      fmax = std::max(fmax, f);
     }
   }
-  const double v0 = r.speeds.empty() ? 0 : r.speeds.front();
-  const double v1 = r.speeds.empty() ? 1 : std::max(r.speeds.back(), v0 + 1e-6);
-  const auto [zlo, zhi] = damping_range(r);
-  double fmax = 0;
-  for (const auto& t : r.tracks) {
-    for (const auto& pt : t.points) fmax = std::max(fmax, frequency_hz(pt.sample.lambda));
+  for (std::size_t m = 0; m < modes; ++m) {
+    if (fhi[m] > 0) drawn.push_back(m);
   }
+  const double v0 = r.first_speed;
+  const double v1 = std::max(r.last_speed, v0 + 1e-6);
+  const auto [zlo, zhi] = damping_range(r);
   const double fstep = nice_step(std::max(fmax, 1e-3), 6);
   const double ftop = (std::floor(fmax / fstep) + 1) * fstep;
-  const Crossing* crit = critical_speed(r.crossings);
+  const auto& crit = r.critical;
   const double mph0 = v0 * mph_per_ft_per_s, mph1 = v1 * mph_per_ft_per_s;
 
   std::ostringstream s;
   s << "# Figure 8 of the DYNALIST report (hunting plot), written by dynalist hunt.\n"
     << "# Render: gnuplot " << fs::path(p.script_path).filename().string()
     << "   (in this directory)\n";
+  // Plain text throughout (noenhanced): no font beyond the terminal's own is needed.
   if (ext == ".png") {
-    s << "set terminal pngcairo size 1600,1100 enhanced font 'Sans,12' linewidth 1.5\n";
+    s << "set terminal pngcairo size 1600,1100 noenhanced font 'sans-serif,12' linewidth 1.5\n";
   } else {
-    s << "set terminal svg size 1600,1100 dynamic enhanced font 'Sans,12' linewidth 1.5\n";
+    s << "set terminal svg size 1600,1100 dynamic noenhanced font 'sans-serif,12' linewidth 1.5\n";
   }
   s << "set output " << quoted(image_name) << "\n"
     << "set encoding utf8\n"
     << "set multiplot title "
     << quoted("Hunting plot: " + r.vehicle_name + " (" + std::to_string(r.truck_modes_kept) +
               " modes kept per truck)")
-    << " font 'Sans,15'\n"
+    << " font 'sans-serif,15'\n"
     << "set lmargin at screen 0.07\n"
     << "set rmargin at screen 0.60\n"
     << "set grid xtics ytics lc rgb '#d0d0d0' lw 0.7\n"
     << "set xrange [" << num(v0) << ":" << num(v1) << "]\n"
     << "set xtics " << num(nice_step(v1 - v0, 10)) << "\n"
     << "set key at screen 0.615, screen 0.905 left top vertical Left reverse spacing 1.1 "
-       "samplen 2.5 box opaque font 'Sans,10.5' title 'mode, dominant coordinate, frequency "
-       "range' width 1\n";
-  // a distinct colour and dash for each drawn mode, 10 colours x 2 dash patterns
+       "samplen 3.5 box opaque font 'sans-serif,10.5' title 'mode, physical mode (frequencies), "
+       "trucks; dashed: its twin' width 1\n";
+  // One colour per physical mode (family), solid for the first of twins, dashed for the other.
   const char* colours[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd",
                            "#8c564b", "#e377c2", "#17becf", "#bcbd22", "#404040"};
+  std::vector<int> colour_of_family(r.names.families.size(), -1);
+  int colours_used = 0;
   for (std::size_t k = 0; k < drawn.size(); ++k) {
-    s << "set linetype " << k + 1 << " lc rgb '" << colours[k % 10] << "' lw 2 dt "
-      << (k / 10 % 2 ? 2 : 1) << "\n";
+    const std::size_t m = drawn[k];
+    int& c = colour_of_family[static_cast<std::size_t>(r.names.family[m])];
+    const bool second_twin = c >= 0;
+    if (c < 0) c = colours_used++;
+    s << "set linetype " << k + 1 << " lc rgb '" << colours[c % 10] << "' lw 2 dt "
+      << (second_twin ? 2 : (c / 10 % 2 ? 4 : 1)) << "\n";
   }
   // top panel: damping ratio
-  s << "# --- top: damping ratio sigma/|omega| (the report's definition) ---\n"
+  s << "# --- top: the damping ratio as the report defines it, sigma/|omega| ---\n"
     << "set tmargin at screen 0.90\nset bmargin at screen 0.52\n"
-    << "set ylabel 'damping ratio  {/Symbol s}/|{/Symbol w}|'\n"
+    << "set ylabel 'damping ratio sigma/|omega| (report, Figure 8)'\n"
     << "set yrange [" << num(zlo) << ":" << num(zhi) << "]\n"
     << "set format x ''\nunset xlabel\n"
     << "set x2range [" << num(mph0) << ":" << num(mph1) << "]\n"
@@ -171,38 +189,51 @@ PlotFiles make_plot(const HuntResult& r, const std::string& image_path) {
     << "set x2label 'speed (mph)'\n"
     << "set arrow 1 from graph 0, first 0 to graph 1, first 0 nohead lc rgb 'black' lw 1.5\n"
     << "set label 1 'unstable (hunting)' at graph 0.01, first 0 offset 0,0.7 left "
-       "font 'Sans,10' tc rgb '#505050'\n"
+       "font 'sans-serif,10' tc rgb '#505050'\n"
     << "set label 2 'stable (decaying)' at graph 0.01, first 0 offset 0,-0.7 left "
-       "font 'Sans,10' tc rgb '#505050'\n";
+       "font 'sans-serif,10' tc rgb '#505050'\n";
   if (crit) {
-    const std::string text = "critical speed " + num(crit->speed, "%.1f") + " ft/s (" +
-                             num(crit->speed * mph_per_ft_per_s, "%.1f") + " mph)\n" +
-                             r.labels[static_cast<std::size_t>(crit->track)] + ", " +
-                             num(crit->frequency_hz, "%.2f") + " Hz";
+    const std::string head =
+        crit->below_range ? "unstable from below the range (" + num(crit->speed, "%.1f") + " ft/s)"
+                          : "critical speed " + num(crit->speed, "%.1f") + " ft/s (" +
+                                num(crit->speed * mph_per_ft_per_s, "%.1f") + " mph)";
+    const std::string text =
+        head + "\n" + r.label(crit->mode) + ", " + num(frequency_hz(crit->lambda), "%.2f") + " Hz";
+    const double z = damping_ratio_report(crit->lambda).value_or(0);
     // the text goes left of the marker when the critical speed is in the right half
     const bool right_half = crit->speed > 0.5 * (v0 + v1);
     s << "set arrow 2 from first " << num(crit->speed) << ", graph 0 to first " << num(crit->speed)
       << ", graph 1 nohead dt 2 lc rgb 'black' lw 1.2\n"
-      << "set object 1 circle at first " << num(crit->speed)
-      << ", first 0 size screen 0.005 fs solid fc rgb 'black' front\n"
+      << "set object 1 circle at first " << num(crit->speed) << ", first " << num(z)
+      << " size screen 0.005 fs solid fc rgb 'black' front\n"
       << "set style textbox opaque border lc rgb '#808080'\n"
       << "set label 3 " << quoted(text) << " at first " << num(crit->speed) << ", graph 0.92 "
-      << (right_half ? "offset -1,0 right" : "offset 1,0 left") << " front font 'Sans,11' boxed\n";
+      << (right_half ? "offset -1,0 right" : "offset 1,0 left")
+      << " front font 'sans-serif,11' boxed\n";
   }
   s << "plot ";
   for (std::size_t k = 0; k < drawn.size(); ++k) {
-    const std::size_t t = drawn[k];
-    double flo = 1e300, fhi = 0;
-    for (const auto& pt : r.tracks[t].points) {
-      if (!damping_ratio_report(pt.sample.lambda)) continue;
-      flo = std::min(flo, frequency_hz(pt.sample.lambda));
-      fhi = std::max(fhi, frequency_hz(pt.sample.lambda));
+    const std::size_t m = drawn[k];
+    const int twin = r.names.twin[m];
+    const bool second_twin =
+        twin >= 0 && static_cast<std::size_t>(twin) < m && fhi[static_cast<std::size_t>(twin)] > 0;
+    const std::string relation = relation_of(r, m);
+    std::string title;
+    if (second_twin) {
+      title = std::to_string(m + 1) + "  dashed: " + relation;
+    } else {
+      // A family told apart by its frequency already says it; the others get their range.
+      const std::string& family = r.names.families[static_cast<std::size_t>(r.names.family[m])];
+      const std::string range = family.back() == ')'
+                                    ? std::string()
+                                    : " (" + num(flo[m], flo[m] < 10 ? "%.1f" : "%.0f") + "-" +
+                                          num(fhi[m], fhi[m] < 10 ? "%.1f" : "%.0f") + " Hz)";
+      title =
+          std::to_string(m + 1) + "  " + family + range + (relation.empty() ? "" : ", " + relation);
     }
-    const std::string range =
-        num(flo, flo < 10 ? "%.1f" : "%.0f") + "-" + num(fhi, fhi < 10 ? "%.1f" : "%.0f") + " Hz";
     if (k) s << ", \\\n     ";
-    s << quoted(data_name) << " index " << t << " using 1:2 with lines lt " << k + 1 << " title "
-      << quoted(std::to_string(t + 1) + "  " + r.labels[t] + "  (" + range + ")");
+    s << quoted(data_name) << " index " << m << " using 1:2 with lines lt " << k + 1 << " title "
+      << quoted(title);
   }
   if (drawn.empty()) s << "NaN notitle";
   s << "\n";
@@ -216,7 +247,7 @@ PlotFiles make_plot(const HuntResult& r, const std::string& image_path) {
     << "set yrange [0:" << num(ftop) << "]\n";
   if (crit) {
     s << "set object 2 circle at first " << num(crit->speed) << ", first "
-      << num(crit->frequency_hz) << " size screen 0.005 fs solid fc rgb 'black' front\n";
+      << num(frequency_hz(crit->lambda)) << " size screen 0.005 fs solid fc rgb 'black' front\n";
   }
   s << "plot ";
   for (std::size_t k = 0; k < drawn.size(); ++k) {
@@ -230,17 +261,9 @@ PlotFiles make_plot(const HuntResult& r, const std::string& image_path) {
   return p;
 }
 
-bool write_plot_files(const PlotFiles& p, std::string& why) {
-  for (auto [path, text] : {std::pair{&p.script_path, &p.script}, {&p.data_path, &p.data}}) {
-    std::ofstream out(*path, std::ios::binary);
-    out << *text;
-    out.close();
-    if (!out) {
-      why = "cannot write " + *path;
-      return false;
-    }
-  }
-  return true;
+void write_plot_files(const PlotFiles& p) {
+  io::write_file(p.script_path, p.script);
+  io::write_file(p.data_path, p.data);
 }
 
 RenderStatus render_plot(const PlotFiles& p, std::string& why) {

@@ -1,16 +1,22 @@
-// The TVS car's critical speed from the sweep (component mode synthesis, tracking, Brent)
+// The TVS car's critical speed from the sweep (component mode synthesis, tracking, TOMS 748)
 // against an independent computation in this file: the 14-coordinate directly coupled
 // system assembled from Table 1 by hand (no G, no component modes, no QZ), its largest real
-// part bisected over speed. And the sweep's results must not depend on the thread count.
+// part bisected over speed. The sweep's results must not depend on the thread count; the
+// modes, labels, neutral modes and the critical speed's two special cases on the real car.
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <array>
 #include <cmath>
 #include <cstring>
+#include <stdexcept>
+#include <tuple>
 
-#include "hunt/hunt.hpp"
+#include "hunt/analysis.hpp"
 #include "hunt/labels.hpp"
+#include "hunt/outputs.hpp"
 #include "hunt/sweep.hpp"
+#include "hunt/tracking.hpp"
 #include "hunt/vehicle.hpp"
 
 namespace {
@@ -109,15 +115,19 @@ TEST(CriticalSpeed, TvsCarMatchesTheDirectlyCoupledSystem) {
 
   const VehicleModel model(v, -1);
   const HuntResult r = analyze(model, speed_grid(50, 2000, 25), 0);
-  const Crossing* c = critical_speed(r.crossings);
-  ASSERT_NE(c, nullptr);
-  EXPECT_NEAR(c->speed, independent, 0.05);
+  ASSERT_TRUE(r.critical.has_value());
+  const CriticalSpeed& c = *r.critical;
+  EXPECT_FALSE(c.below_range);
+  EXPECT_NEAR(c.speed, independent, 0.05);
   // The reported mode is the one that goes unstable: its real part is ~0 there and it is
-  // a genuine oscillation.
-  EXPECT_NEAR(c->lambda.real(), 0, 1e-4);
-  EXPECT_GT(c->frequency_hz, 0.1);
-  std::printf("critical speed %.4f ft/s (independent %.4f), %s, %.4f Hz\n", c->speed, independent,
-              r.labels[static_cast<std::size_t>(c->track)].c_str(), c->frequency_hz);
+  // a genuine oscillation; its shape is the eigenvector there.
+  EXPECT_NEAR(c.lambda.real(), 0, 1e-4);
+  EXPECT_GT(frequency_hz(c.lambda), 0.1);
+  EXPECT_EQ(c.shape.size(), 18u);
+  EXPECT_EQ(r.reference_kind, ReferenceKind::critical_speed);
+  EXPECT_EQ(r.reference_speed, c.speed);
+  std::printf("critical speed %.4f ft/s (independent %.4f), %s, %.4f Hz\n", c.speed, independent,
+              r.label(c.mode).c_str(), frequency_hz(c.lambda));
 }
 
 TEST(CriticalSpeed, AllModesKeptEqualsTheDirectSystemAtEverySpeed) {
@@ -147,51 +157,156 @@ bool same_bits(double a, double b) {
   return std::memcmp(&a, &b, sizeof a) == 0;
 }
 
-TEST(Sweep, SerialAndParallelResultsAreBitIdentical) {
-  const VehicleModel model(tvs14_vehicle(), -1);
-  const auto speeds = speed_grid(100, 1200, 20);
-  const HuntResult serial = analyze(model, speeds, 1);
-  const HuntResult parallel = analyze(model, speeds, 2);
-  const HuntResult many = analyze(model, speeds, 5);
-  for (const HuntResult* p : {&parallel, &many}) {
-    ASSERT_EQ(serial.tracks.size(), p->tracks.size());
-    EXPECT_EQ(serial.labels, p->labels);
-    for (std::size_t t = 0; t < serial.tracks.size(); ++t) {
-      const auto& a = serial.tracks[t].points;
-      const auto& b = p->tracks[t].points;
-      ASSERT_EQ(a.size(), b.size());
-      for (std::size_t k = 0; k < a.size(); ++k) {
-        EXPECT_EQ(a[k].speed_index, b[k].speed_index);
-        EXPECT_TRUE(same_bits(a[k].sample.lambda.real(), b[k].sample.lambda.real()));
-        EXPECT_TRUE(same_bits(a[k].sample.lambda.imag(), b[k].sample.lambda.imag()));
-        ASSERT_EQ(a[k].sample.shape.size(), b[k].sample.shape.size());
-        for (std::size_t j = 0; j < a[k].sample.shape.size(); ++j) {
-          EXPECT_TRUE(same_bits(a[k].sample.shape[j].real(), b[k].sample.shape[j].real()));
-          EXPECT_TRUE(same_bits(a[k].sample.shape[j].imag(), b[k].sample.shape[j].imag()));
+// Every row the analysis streams, as bits.
+class Recorder : public RowWriter {
+ public:
+  void start(const HuntResult&) override {}
+  void row(double speed, double, const std::vector<ModeState>& modes) override {
+    bits.push_back(speed);
+    for (const auto& m : modes) {
+      bits.push_back(m.count);
+      for (int k = 0; k < m.count; ++k) {
+        const auto& root = m.roots[static_cast<std::size_t>(k)];
+        bits.push_back(root.lambda.real());
+        bits.push_back(root.lambda.imag());
+        for (const auto& z : root.shape) {
+          bits.push_back(z.real());
+          bits.push_back(z.imag());
         }
       }
     }
-    ASSERT_EQ(serial.crossings.size(), p->crossings.size());
-    for (std::size_t k = 0; k < serial.crossings.size(); ++k) {
-      EXPECT_TRUE(same_bits(serial.crossings[k].speed, p->crossings[k].speed));
-      EXPECT_EQ(serial.crossings[k].track, p->crossings[k].track);
+  }
+  void finish(const HuntResult&) override {}
+  std::vector<double> bits;
+};
+
+TEST(Sweep, SerialAndParallelResultsAreBitIdentical) {
+  const VehicleModel model(tvs14_vehicle(), -1);
+  const SpeedGrid grid = speed_grid_ft_s(speed_grid(100, 1200, 4));  // three chunks
+  std::vector<Recorder> rec(3);
+  std::vector<HuntResult> r;
+  for (int k = 0; k < 3; ++k) {
+    AnalysisOptions o;
+    o.threads = std::array{1, 2, 5}[static_cast<std::size_t>(k)];
+    r.push_back(analyze(model, grid, o, {&rec[static_cast<std::size_t>(k)]}));
+  }
+  for (int k = 1; k < 3; ++k) {
+    const auto& a = rec[0].bits;
+    const auto& b = rec[static_cast<std::size_t>(k)].bits;
+    ASSERT_EQ(a.size(), b.size());
+    EXPECT_TRUE(std::equal(a.begin(), a.end(), b.begin(), same_bits));
+    EXPECT_EQ(r[0].names.labels, r[static_cast<std::size_t>(k)].names.labels);
+    ASSERT_EQ(r[0].crossings.size(), r[static_cast<std::size_t>(k)].crossings.size());
+    for (std::size_t i = 0; i < r[0].crossings.size(); ++i) {
+      EXPECT_TRUE(
+          same_bits(r[0].crossings[i].speed, r[static_cast<std::size_t>(k)].crossings[i].speed));
+      EXPECT_EQ(r[0].crossings[i].mode, r[static_cast<std::size_t>(k)].crossings[i].mode);
     }
   }
 }
 
-TEST(Sweep, TracksCoverEverySpeedWhenAllModesAreKept) {
+TEST(Sweep, ChunksReachTheConsumerInOrderOfSpeed) {
   const VehicleModel model(tvs14_vehicle(), -1);
-  const auto speeds = speed_grid(100, 1000, 50);
-  const auto sweep = run_sweep(model, speeds, 2);
-  std::size_t points = 0;
-  for (const auto& s : sweep) points += s.modes.size();
-  const auto tracks = track_modes(sweep);
-  std::size_t tracked = 0;
-  for (const auto& t : tracks) tracked += t.points.size();
-  EXPECT_EQ(points, tracked);  // every mode at every speed is on exactly one track
-  for (const auto& s : sweep) {
-    EXPECT_GE(s.modes.size(), 14u);  // 28 roots: at least 14 pairs or real roots
+  const auto speeds = speed_grid(300, 800, 1);  // 501 speeds: 6 chunks, the last short
+  std::size_t next = 0;
+  run_sweep(
+      model, speeds,
+      [&](SweepChunk& c) {
+        EXPECT_EQ(c.first, next);
+        EXPECT_LE(c.speeds.size(), sweep_chunk);
+        for (std::size_t k = 0; k < c.speeds.size(); ++k) {
+          EXPECT_EQ(c.speeds[k].speed, speeds[c.first + k]);
+        }
+        next += c.speeds.size();
+      },
+      SweepOptions{2, SweepSolver::continuation, {}, nullptr});
+  EXPECT_EQ(next, speeds.size());
+}
+
+TEST(Sweep, AConsumerThatFailsStopsTheSweep) {
+  const VehicleModel model(tvs14_vehicle(), -1);
+  int chunks = 0;
+  EXPECT_THROW(run_sweep(
+                   model, speed_grid(300, 1300, 1),
+                   [&](SweepChunk&) {
+                     if (++chunks == 2) throw std::runtime_error("disk full");
+                   },
+                   SweepOptions{2, SweepSolver::continuation, {}, nullptr}),
+               std::runtime_error);
+  EXPECT_EQ(chunks, 2);
+}
+
+// Half as many modes as roots at every speed, on grids of every kind: the overdamped modes'
+// real roots are folded into their mode, never counted as modes of their own.
+TEST(Tracking, TheTvsCarHasFourteenModesOnEveryGrid) {
+  const VehicleModel model(tvs14_vehicle(), -1);
+  for (const auto& [from, to, step] :
+       {std::tuple{50.0, 400.0, 0.5}, std::tuple{100.0, 1500.0, 10.0},
+        std::tuple{60.0, 1400.0, 3.7}, std::tuple{600.0, 800.0, 5.0}}) {
+    const auto sweep = run_sweep(model, speed_grid(from, to, step), 2);
+    const auto states = track_modes(sweep);
+    for (std::size_t k = 0; k < states.size(); ++k) {
+      ASSERT_EQ(states[k].size(), 14u)
+          << "grid " << from << ":" << to << ":" << step << " at " << sweep[k].speed;
+      int roots = 0;
+      for (const auto& s : states[k]) roots += s.oscillatory() ? 2 : s.count;
+      EXPECT_EQ(roots, 28);
+    }
   }
+}
+
+// The labels come from the shapes at the critical speed: the same on every grid that finds
+// it, whatever the first speed (which decides the mode numbers).
+TEST(Labels, TheSameOnEveryGrid) {
+  const VehicleModel model(tvs14_vehicle(), -1);
+  std::vector<std::string> first;
+  for (const auto& [from, to, step] :
+       {std::tuple{100.0, 1500.0, 10.0}, std::tuple{40.0, 3000.0, 7.0},
+        std::tuple{600.0, 800.0, 5.0}}) {
+    const HuntResult r = analyze(model, speed_grid(from, to, step), 2);
+    auto labels = r.names.labels;
+    std::sort(labels.begin(), labels.end());
+    EXPECT_EQ(std::adjacent_find(labels.begin(), labels.end()), labels.end())
+        << "two modes share a label";
+    if (first.empty()) {
+      first = labels;
+    } else {
+      EXPECT_EQ(labels, first) << "grid " << from << ":" << to << ":" << step;
+    }
+    EXPECT_EQ(r.label(r.critical->mode), "truck frame lateral, rear truck 20 deg ahead");
+  }
+  // What a dynamicist looks for is there: the body's two modes and the hunting mode's twin.
+  EXPECT_NE(std::find(first.begin(), first.end(), "body lateral"), first.end());
+  EXPECT_NE(std::find(first.begin(), first.end(), "body yaw"), first.end());
+  EXPECT_NE(std::find(first.begin(), first.end(), "truck frame lateral, rear truck 25 deg behind"),
+            first.end());
+}
+
+TEST(CriticalSpeed, ZeroConicityHasNoneAndANeutralLateralMotion) {
+  Vehicle v = tvs14_vehicle();
+  v.cone_angle = 0;
+  const HuntResult r = analyze(VehicleModel(v, -1), speed_grid(100, 1500, 10), 2);
+  EXPECT_TRUE(r.crossings.empty());  // the zero root's noise is no crossing
+  EXPECT_FALSE(r.critical.has_value());
+  ASSERT_EQ(r.neutral_modes.size(), 1u);
+  EXPECT_EQ(r.label(r.neutral_modes[0]), "whole car lateral");
+  const std::string text = hunt_summary(r);
+  EXPECT_NE(text.find("the lateral motion is neutrally stable"), std::string::npos) << text;
+  EXPECT_NE(text.find("critical speed: none in the range"), std::string::npos);
+}
+
+TEST(CriticalSpeed, UnstableAtTheFirstSpeedIsUnstableFromBelowTheRange) {
+  const HuntResult r = analyze(VehicleModel(tvs14_vehicle(), -1), speed_grid(800, 1500, 10), 2);
+  ASSERT_TRUE(r.critical.has_value());
+  EXPECT_TRUE(r.critical->below_range);
+  EXPECT_EQ(r.critical->speed, 800);
+  EXPECT_GT(r.critical->lambda.real(), 0);
+  EXPECT_EQ(r.reference_kind, ReferenceKind::first_speed);
+  const std::string text = hunt_summary(r);
+  EXPECT_NE(text.find("critical speed: unstable from below the range (800.00 ft/s"),
+            std::string::npos)
+      << text;
+  EXPECT_EQ(text.find("none in the range"), std::string::npos);
 }
 
 }  // namespace
