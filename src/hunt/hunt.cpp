@@ -122,7 +122,7 @@ void note_fine_grid(const HuntOptions& o, std::size_t speeds, std::ostream& err)
   constexpr std::size_t fine = 20000;
   if (speeds <= fine) return;
   // Bytes per mode and speed as the writers format them (measured on the TVS car).
-  constexpr double json_bytes = 190, csv_bytes = 120;
+  constexpr double json_bytes = 245, csv_bytes = 126;
   const double rows = static_cast<double>(speeds) * (o.keep + 2);
   std::string sizes;
   auto add = [&](const std::string& path, double bytes) {
@@ -134,7 +134,15 @@ void note_fine_grid(const HuntOptions& o, std::size_t speeds, std::ostream& err)
   };
   add(o.json_out, json_bytes);
   add(o.csv_out, csv_bytes);
-  const double coarse = std::max(1.0, o.speeds.step);
+  // A step of 1, 2 or 5 times a power of ten that gives about a thousand speeds.
+  const double span = o.speeds.to - o.speeds.from;
+  double coarse = std::pow(10.0, std::floor(std::log10(span / 1000)));
+  for (double m : {1.0, 2.0, 5.0, 10.0}) {
+    if (m * coarse * 1000 >= span) {
+      coarse *= m;
+      break;
+    }
+  }
   char buf[512];
   std::snprintf(buf, sizeof buf,
                 "%zu speeds is a fine grid: the crossings are refined to 0.001 ft/s whatever the "

@@ -41,37 +41,28 @@ class BlockFile {
   std::string text_;
 };
 
-void append_number(std::string& out, double x, const char* none) {
-  if (!std::isfinite(x)) {
+// Shortest round-trip digits; `none` for a missing or non-finite value.
+void append_number(std::string& out, std::optional<double> x, const char* none) {
+  if (!x || !std::isfinite(*x)) {
     out += none;
     return;
   }
   char buf[32];
-  auto res = std::to_chars(buf, buf + sizeof buf, x);
+  auto res = std::to_chars(buf, buf + sizeof buf, *x);
   out.append(buf, res.ptr);
 }
 
-void append_number(std::string& out, std::optional<double> x, const char* none) {
-  if (x) {
-    append_number(out, *x, none);
-  } else {
-    out += none;
-  }
-}
-
-// The values of one mode at one speed, as both outputs give them.
-struct Values {
-  cdouble lambda;
-  std::optional<double> report, tau, second;
-};
-
-Values values(const ModeState& s) {
-  Values v;
-  v.lambda = s.lead().lambda;
-  v.report = damping_ratio_report(v.lambda);
-  if (v.lambda.imag() == 0) v.tau = time_constant(v.lambda);
-  if (s.count == 2) v.second = s.roots[1].lambda.real();
-  return v;
+// The values of one mode at one speed, named as both outputs name them, in their order.
+template <class Field>
+void for_each_value(const ModeState& s, Field field) {
+  const cdouble l = s.lead().lambda;
+  field("real", l.real());
+  field("imag", l.imag());
+  field("frequency_hz", frequency_hz(l));
+  field("damping_ratio", damping_ratio(l));
+  field("damping_ratio_report", damping_ratio_report(l));
+  field("time_constant_s", l.imag() == 0 ? time_constant(l) : std::nullopt);
+  field("second_real", s.count == 2 ? std::optional(s.roots[1].lambda.real()) : std::nullopt);
 }
 
 class JsonWriter : public RowWriter {
@@ -105,24 +96,13 @@ class JsonWriter : public RowWriter {
     bool first = true;
     for (std::size_t m = 0; m < modes.size(); ++m) {
       if (modes[m].count == 0) continue;
-      const Values v = values(modes[m]);
       o += first ? "\n      {\"mode\": " : ",\n      {\"mode\": ";
       first = false;
       o += std::to_string(m + 1);
-      o += ", \"real\": ";
-      append_number(o, v.lambda.real(), "null");
-      o += ", \"imag\": ";
-      append_number(o, v.lambda.imag(), "null");
-      o += ", \"frequency_hz\": ";
-      append_number(o, frequency_hz(v.lambda), "null");
-      o += ", \"damping_ratio\": ";
-      append_number(o, damping_ratio(v.lambda), "null");
-      o += ", \"damping_ratio_report\": ";
-      append_number(o, v.report, "null");
-      o += ", \"time_constant_s\": ";
-      append_number(o, v.tau, "null");
-      o += ", \"second_real\": ";
-      append_number(o, v.second, "null");
+      for_each_value(modes[m], [&](const char* name, std::optional<double> x) {
+        ((o += ", \"") += name) += "\": ";
+        append_number(o, x, "null");
+      });
       o += "}";
     }
     o += "]}";
@@ -150,18 +130,6 @@ class JsonWriter : public RowWriter {
   }
 
  private:
-  static const char* reference_name(ReferenceKind k) {
-    switch (k) {
-      case ReferenceKind::critical_speed:
-        return "critical speed";
-      case ReferenceKind::first_speed:
-        return "first speed (unstable from below the range)";
-      case ReferenceKind::mid_range:
-        return "middle of the range";
-    }
-    return "";
-  }
-
   static nlohmann::ordered_json number(std::optional<double> x) {
     return x && std::isfinite(*x) ? nlohmann::ordered_json(*x) : nlohmann::ordered_json(nullptr);
   }
@@ -236,35 +204,26 @@ class CsvWriter : public RowWriter {
   explicit CsvWriter(const std::string& path) : file_(path) {}
 
   void start(const HuntResult&) override {
-    file_.text() +=
-        "speed_ft_s,speed_mph,mode,real,imag,frequency_hz,damping_ratio,damping_ratio_report,"
-        "time_constant_s,second_real\n";
+    std::string& o = file_.text();
+    o += "speed_ft_s,speed_mph,mode";
+    for_each_value(ModeState{1, {}, 0},
+                   [&](const char* name, std::optional<double>) { (o += ',') += name; });
+    o += '\n';
   }
 
   void row(double speed, double mph, const std::vector<ModeState>& modes) override {
     std::string& o = file_.text();
     for (std::size_t m = 0; m < modes.size(); ++m) {
       if (modes[m].count == 0) continue;
-      const Values v = values(modes[m]);
       append_number(o, speed, "");
       o += ',';
       append_number(o, mph, "");
       o += ',';
       o += std::to_string(m + 1);
-      o += ',';
-      append_number(o, v.lambda.real(), "");
-      o += ',';
-      append_number(o, v.lambda.imag(), "");
-      o += ',';
-      append_number(o, frequency_hz(v.lambda), "");
-      o += ',';
-      append_number(o, damping_ratio(v.lambda), "");
-      o += ',';
-      append_number(o, v.report, "");
-      o += ',';
-      append_number(o, v.tau, "");
-      o += ',';
-      append_number(o, v.second, "");
+      for_each_value(modes[m], [&](const char*, std::optional<double> x) {
+        o += ',';
+        append_number(o, x, "");
+      });
       o += '\n';
     }
     file_.flush_if_full();

@@ -44,6 +44,11 @@ struct ModeSummary {
 // Where the labels are read: the critical speed, the first speed when the vehicle is already
 // unstable there, else the middle of the range.
 enum class ReferenceKind { critical_speed, first_speed, mid_range };
+inline const char* reference_name(ReferenceKind k) {
+  return k == ReferenceKind::critical_speed ? "critical speed"
+         : k == ReferenceKind::first_speed  ? "first speed"
+                                            : "middle of the range";
+}
 
 // The curves of the plot at no more than plot_speeds_max speeds of the grid.
 inline constexpr std::size_t plot_speeds_max = 4001;

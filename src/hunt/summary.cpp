@@ -34,18 +34,6 @@ std::string frequency_text(const ModeRoots& r) {
   return printf_string("%.4f", frequency_hz(r.roots[0]));
 }
 
-const char* reference_words(ReferenceKind k) {
-  switch (k) {
-    case ReferenceKind::critical_speed:
-      return "the critical speed";
-    case ReferenceKind::first_speed:
-      return "the first speed, where the vehicle is already unstable";
-    case ReferenceKind::mid_range:
-      return "the middle of the range";
-  }
-  return "";
-}
-
 }  // namespace
 
 std::string hunt_summary(const HuntResult& r) {
@@ -61,7 +49,10 @@ std::string hunt_summary(const HuntResult& r) {
   os << "; " << r.truck_modes_kept << " of " << truck_free_modes << " modes kept per truck\n";
   if (r.speed_count == 0) return os.str();
   os << r.modes.size() << " modes, labelled from their shapes at "
-     << format_speed(r.reference_speed) << ", " << reference_words(r.reference_kind) << "\n"
+     << format_speed(r.reference_speed) << ", the " << reference_name(r.reference_kind)
+     << (r.reference_kind == ReferenceKind::first_speed ? ", where the vehicle is already unstable"
+                                                        : "")
+     << "\n"
      << "zeta = -sigma/|lambda| (positive: decaying); (real): overdamped, two real roots\n";
   const bool crit = r.reference_kind != ReferenceKind::mid_range;
   os << " mode   speeds (ft/s)   f first   f crit.    f last   least zeta   at ft/s  label\n";
