@@ -60,7 +60,7 @@ void BM_HuntContinuedSpeed(benchmark::State& state) {
 }
 BENCHMARK(BM_HuntContinuedSpeed)->Unit(benchmark::kMicrosecond);
 
-// The whole analysis: sweep, tracking, labels and the Brent refinement of every crossing.
+// The whole analysis: sweep, tracking, labels and the TOMS 748 refinement of every crossing.
 void BM_HuntAnalysis1000(benchmark::State& state) {
   const VehicleModel model(tvs14_vehicle(), -1);
   for (auto _ : state) {

@@ -149,6 +149,22 @@ TEST(RunHunt, OverdampedModesAreRealRootsNotRatios) {
   EXPECT_NE(out.str().find("(real)"), std::string::npos);
 }
 
+TEST(RunHunt, UnstableFromBelowTheRangeInTheJson) {
+  const fs::path d = scratch("below");
+  HuntOptions o = options(800, 1500, 100);
+  o.json_out = (d / "h.json").string();
+  std::ostringstream out, err;
+  ASSERT_EQ(run_hunt(o, out, err), 0) << err.str();
+  const auto j = nlohmann::json::parse(read(d / "h.json"));
+  EXPECT_EQ(j["critical_speed"]["below_range"], true);
+  EXPECT_EQ(j["critical_speed"]["speed"], 800.0);
+  EXPECT_GT(j["critical_speed"]["real"].get<double>(), 0);
+  EXPECT_EQ(j["label_reference"]["kind"], "first speed");
+  EXPECT_NE(out.str().find("unstable from below the range (800.00 ft/s, 545.45 mph)"),
+            std::string::npos)
+      << out.str();
+}
+
 TEST(RunHunt, SpeedsInMph) {
   const fs::path d = scratch("mph");
   HuntOptions o = options(60, 120, 30);
