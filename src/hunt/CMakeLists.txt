@@ -1,2 +1,2 @@
-dynalist_module(hunt dynalist_json dynalist_io dynalist_continuation nlohmann_json::nlohmann_json
-                Threads::Threads)
+dynalist_module(hunt dynalist_json dynalist_io dynalist_continuation Boost::headers
+                nlohmann_json::nlohmann_json Threads::Threads)

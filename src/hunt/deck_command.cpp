@@ -19,27 +19,24 @@ int run_deck_from_vehicle(const DeckFromVehicleOptions& o, std::ostream& err) {
     if (!(o.speed > 0) || !std::isfinite(o.speed)) {
       sink.error(cli, "--speed must be a positive speed in ft/s (the creep damping is 2f/V)");
     }
-    if (o.keep < 1 || o.keep > truck_free_modes) {
-      sink.error(cli, "--keep: a truck has 12 modes: keep 1 to 12 of them");
-    }
     const Vehicle v = read_vehicle_file(o.vehicle_path, sink);
+    if (!sink.has_errors() && !keep_error(o.keep, v).empty())
+      sink.error(cli, keep_error(o.keep, v));
     sink.throw_if_errors();
-    const std::string text = json::run_to_deck(build_run(v, o.speed, o.keep, o.vehicle_path));
-    try {
-      io::write_file(o.out, text);  // "-": standard output
-    } catch (const io::FileError& e) {
-      sink.error({o.out, 0, 0, {}}, "cannot write the deck: " + e.message());
-      sink.throw_if_errors();
-    }
+    io::write_file(o.out, json::run_to_deck(build_run(v, o.speed, o.keep, o.vehicle_path)));
     diag::print(err, sink.all());
     return diag::exit_ok;
   } catch (const diag::InputError&) {
     diag::print(err, sink.all());
     return diag::exit_input;
+  } catch (const io::FileError& e) {
+    sink.error({e.path().string(), 0, 0, {}}, "cannot write the deck: " + e.message());
+    diag::print(err, sink.all());
+    return diag::exit_input;
   } catch (const std::exception& e) {
     diag::print(err, sink.all());
     err << "dynalist deck: internal error: " << e.what() << '\n';
-    return diag::exit_internal;
+    return 1;
   }
 }
 

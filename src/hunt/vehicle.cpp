@@ -106,6 +106,14 @@ int truck_modes(const Vehicle& v) {
   return truck_free_modes + static_cast<int>(truck_node_names(v).size());
 }
 
+std::string keep_error(int keep, const Vehicle& v) {
+  const int modes = truck_modes(v);
+  if (keep >= 1 && keep <= modes) return {};
+  return "--keep " + std::to_string(keep) + ": a truck has " + std::to_string(modes) + " modes" +
+         (modes > truck_free_modes ? " (12 and one per damper node)" : "") + ": keep 1 to " +
+         std::to_string(modes) + " of them";
+}
+
 namespace {
 
 // The truck's dampers: C += c a a^T for a plain one; a Maxwell element's damper stretches by

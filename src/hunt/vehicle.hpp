@@ -76,6 +76,9 @@ std::vector<std::string> truck_node_names(const Vehicle& v);
 // The modes segment 1 finds for the truck: 12, plus one per damper node (its velocity is not
 // a state, its first-order equation gives one root).
 int truck_modes(const Vehicle& v);
+// The --keep rule of `hunt` and `deck` alike: 1 to truck_modes(v). Empty when `keep` obeys it,
+// else the error's text.
+std::string keep_error(int keep, const Vehicle& v);
 
 // Tables 2-5: the truck at speed V (ft/s, > 0). Speed enters only through the creep damping.
 // With series stiffnesses the truck has a massless node per Maxwell damper (coordinates 9..).

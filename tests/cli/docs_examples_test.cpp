@@ -286,7 +286,7 @@ TEST(DocsExamplesExtractor, FindsTheKnownExamples) {
   };
   EXPECT_TRUE(has(readme, "tools/dynalist run legacy/tvs14.deck", false));
   EXPECT_TRUE(has(readme, "dynalist run DECK|MODEL.json", true));
-  EXPECT_TRUE(has(hunting, "dynalist deck legacy/tvs14-vehicle.json --speed 450", false));
+  EXPECT_TRUE(has(hunting, "dynalist deck legacy/tvs14-vehicle.json --speed 707.27", false));
   EXPECT_TRUE(has(hunting, "dynalist hunt legacy/tvs14-vehicle.json --speeds 100:1500:10", false));
 }
 

@@ -65,7 +65,7 @@ class InstalledProgram(unittest.TestCase):
                    "hunt.svg"], binary=self.program, cwd=self.elsewhere)
         self.assertEqual(got.returncode, 0, got.stderr)
         self.assertIn("critical speed", got.stdout)
-        for written in ["hunt.json", "hunt.gp", "hunt.dat"]:
+        for written in ["hunt.json", "hunt.svg.gp", "hunt.svg.dat"]:
             self.assertTrue((self.elsewhere / written).is_file(), written)
 
     def test_runs_with_the_checkout_hidden(self):

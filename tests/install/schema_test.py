@@ -111,7 +111,8 @@ class WhatTheProgramWrites(unittest.TestCase):
         for stem, args in [("hunt", ["--speeds", "600:800:25"]),
                            ("hunt-keep6-qz", ["--speeds", "650:750:10", "--keep", "6", "--solver",
                                               "qz"]),
-                           ("hunt-stable", ["--speeds", "100:300:100"])]:
+                           ("hunt-stable", ["--speeds", "100:300:100"]),
+                           ("hunt-below-range", ["--speeds", "mph:550:600:25"])]:
             if cls.dynalist("hunt", VEHICLE, *args, "--json", d / f"{stem}.json") == 0:
                 cls.expect("hunt", d / f"{stem}.json")
             else:
@@ -124,7 +125,7 @@ class WhatTheProgramWrites(unittest.TestCase):
     def test_every_command_wrote_its_file(self):
         self.assertEqual(self.failures, [])
         counts = {k: len(v) for k, v in self.written.items()}
-        for kind, at_least in [("model", 20), ("results", 10), ("tape-dump", 8), ("hunt", 3)]:
+        for kind, at_least in [("model", 20), ("results", 10), ("tape-dump", 8), ("hunt", 4)]:
             self.assertGreaterEqual(counts[kind], at_least, counts)
 
     def test_every_file_validates(self):
@@ -137,6 +138,8 @@ class WhatTheProgramWrites(unittest.TestCase):
         docs = [json.loads(p.read_text()) for p in self.written["hunt"]]
         self.assertTrue(any(d["critical_speed"] is None for d in docs))
         self.assertTrue(any(d["critical_speed"] is not None for d in docs))
+        self.assertTrue(any(d["critical_speed"] and d["critical_speed"]["below_range"]
+                            for d in docs))
 
 
 def mutated(document, change):
@@ -227,12 +230,13 @@ class Rejections(unittest.TestCase):
             ("results", lambda d: d["syntheses"][0]["roots"][0]["eigenvector"][0].append(0.0)),
             ("results", lambda d: d.update(unknown=1)),
             ("results", lambda d: d.update(format="dynalist-model")),
-            ("hunt", lambda d: d.pop("speeds")),
-            ("hunt", lambda d: d["critical_speeds"][0].update(direction="sideways")),
-            ("hunt", lambda d: d.update(critical_speed=dict(d["critical_speeds"][0],
-                                                            direction="restabilizing"))),
-            ("hunt", lambda d: d["modes"][0]["points"][0].update(damping_ratio=None)),
+            ("hunt", lambda d: d.pop("points")),
+            ("hunt", lambda d: d["crossings"][0].update(direction="sideways")),
+            ("hunt", lambda d: d.update(critical_speed=dict(d["crossings"][0]))),
+            ("hunt", lambda d: d["critical_speed"].update(below_range="no")),
+            ("hunt", lambda d: d["points"][0]["modes"][0].update(damping_ratio="0.2")),
             ("hunt", lambda d: d["units"].update(speed="mph")),
+            ("hunt", lambda d: d.update(version=1)),
             ("tape-dump", lambda d: d.update(kind="scratch")),
             ("tape-dump", lambda d: d["components"][0].pop("eigenvectors")),
             ("tape-dump", lambda d: d["components"][0]["eigenvalues"][0].append(1.0)),
