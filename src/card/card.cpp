@@ -1,3 +1,4 @@
+// Card: the kinds of card the reader tells apart, and each card's image as read.
 #include "card/card.hpp"
 
 namespace dynalist::card {

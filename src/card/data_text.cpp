@@ -1,3 +1,5 @@
+// DataText: columns 2-80 of the DYNALIST cards as one text, and its positions back to card
+// and column.
 #include "card/data_text.hpp"
 
 namespace dynalist::card {

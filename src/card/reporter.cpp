@@ -1,3 +1,4 @@
+// Reporter: diagnostics about a card, with the card image attached.
 #include "card/reporter.hpp"
 
 namespace dynalist::card {

@@ -1,3 +1,5 @@
+// The job card's T inside a step: the RLIMIT_CPU soft limit and the SIGXCPU handler that
+// writes the published fallback (listing tail, messages) and removes the job's temporaries.
 #include "cli/time_limit.hpp"
 
 #include <sys/resource.h>

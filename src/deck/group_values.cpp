@@ -1,3 +1,4 @@
+// GroupValues: a NAMELIST group's assignments folded by variable, FORTRAN storage order.
 #include "deck/group_values.hpp"
 
 #include <climits>

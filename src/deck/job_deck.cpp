@@ -1,3 +1,4 @@
+// The job deck's control cards: the job card's name, CM, T and P, the other cards kept.
 #include "deck/job_deck.hpp"
 
 #include <array>

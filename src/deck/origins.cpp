@@ -1,3 +1,5 @@
+// Origins: where each value of a step came from (card and column, or JSON pointer), so that
+// a fault found after reading names its place.
 #include <algorithm>
 
 #include "deck/model.hpp"

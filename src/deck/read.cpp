@@ -1,3 +1,4 @@
+// read_deck_file / read_deck_into: card reader -> NAMELIST grammar -> deck builder.
 #include "deck/read.hpp"
 
 #include <cerrno>

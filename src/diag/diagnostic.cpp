@@ -1,3 +1,4 @@
+// The sink's limits (errors, warnings per kind and in all) and the gcc-style printed form.
 #include "diag/diagnostic.hpp"
 
 #include <cstdint>

@@ -1,3 +1,4 @@
+// The Hungarian algorithm (Kuhn-Munkres with potentials) for rectangular score matrices.
 #include "hunt/assignment.hpp"
 
 #include <cstddef>

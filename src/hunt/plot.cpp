@@ -1,3 +1,4 @@
+// Figure 8 as a gnuplot script and its data file, and running gnuplot on them.
 #include "hunt/plot.hpp"
 
 #include <sys/wait.h>

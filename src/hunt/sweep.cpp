@@ -1,3 +1,4 @@
+// run_sweep: chunks of consecutive speeds on worker threads, handed on in speed order.
 #include "hunt/sweep.hpp"
 
 #include <atomic>

@@ -1,3 +1,4 @@
+// CardPacker: NAMELIST text broken into 80-column cards after commas.
 #include "json/card_packer.hpp"
 
 #include <stdexcept>

@@ -1,3 +1,4 @@
+// Spelling numbers for cards (REAL constants that read back to the same double) and names.
 #include "json/number_text.hpp"
 
 #include <charconv>

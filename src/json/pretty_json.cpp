@@ -1,3 +1,4 @@
+// The 2-space pretty printer that keeps arrays of plain values on one line.
 #include "json/pretty_json.hpp"
 
 namespace dynalist::json::detail {

@@ -1,3 +1,4 @@
+// Segment 3's results as the JSON of `dynalist run --json`.
 #include "json/results_json.hpp"
 
 #include <cmath>

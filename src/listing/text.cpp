@@ -1,3 +1,4 @@
+// Outside text made printable for the listing: ASCII only, upper case, wrapped.
 #include "listing/text.hpp"
 
 namespace dynalist::listing {

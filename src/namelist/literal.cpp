@@ -1,3 +1,4 @@
+// NAMELIST constants: integer and real literal text to values, FORTRAN's rules.
 #include "namelist/literal.hpp"
 
 #include <cerrno>

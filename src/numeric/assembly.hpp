@@ -1,4 +1,4 @@
-// Device: segment 3's assembly of the synthesized pencil and the rebuild of its eigenvectors
+// Segment 3's assembly of the synthesized pencil and the rebuild of its eigenvectors
 // on the spatial coordinates (METHOD.md, "Segment 3" to "Transformed eigenvectors"), shared by
 // synthesize() (segment3.cpp) and the hunting sweep's continuation (hunt/continued_sweep.cpp),
 // which assembles the same pencil at every speed without going through the whole segment.

@@ -1,20 +1,14 @@
-// Device: the column blocks in which segment 3 forms its eigenvector products (residuals,
+// The column blocks in which segment 3 forms its eigenvector products (residuals,
 // spatial halves), so that no n x n product of a large synthesis is held at once.
 //
 // Blocks are kBlock columns wide from column 0; a real solver's pair (Re, Im columns j, j+1)
 // is never split (the block is one column longer); a last block narrower than half a block is
 // merged into the one before; below kReassembleFrom there is one block. Why so: BLAS switches
 // to other kernels for thin or oddly aligned products, whose summation order would change the
-// last bits of residuals and eigenvectors from those of the whole product (measured: with
-// blocks of 128 OpenBLAS gave the whole product's bits single-threaded for every order, and
-// threaded for the train orders 560, 800 and 1400; blocks of 64 give the 20-car and the
-// 50-car keep-6 trains the very listings of blocks of 128, byte for byte, with one BLAS
-// thread and with two). 64 rather than 128: the residuals' two block products were 1 MB of
-// the keep-6 train's peak (docs/performance.md, section 5). The residuals take blocks of 32
-// (kResidualBlock): just after the solve, with the pencil assembled again and the vectors
-// held, their two products came on top of the job's peak; blocks of 32 took 0.7 MB off the
-// 19-car train's peak and 0.2-0.3 MB off the 20-car train's, with the 17- to 50-car listings
-// byte for byte those of blocks of 64.
+// last bits of residuals and eigenvectors from those of the whole product; blocks of 64 keep
+// the trains' listings byte for byte those of the whole product, with one BLAS thread and
+// with two. The residuals take narrower blocks (kResidualBlock): they are formed just after
+// the solve, on top of the job's peak (docs/performance.md, section 5).
 #pragma once
 
 #include <Eigen/Core>

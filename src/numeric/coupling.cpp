@@ -1,3 +1,4 @@
+// couple(): the instances of a $SYN step, G to ordered coordinates, the G_d elimination.
 #include "numeric/coupling.hpp"
 
 #include <Eigen/SVD>

@@ -1,5 +1,5 @@
-// Device: the instances of a $SYN step and their constraint elimination, shared by the
-// synthesis (segment3.cpp) and the direct coupling (direct.cpp).
+// The instances of a $SYN step and their constraint elimination, shared by the
+// synthesis (segment3.cpp) and the tests' directly coupled reference (tests/support/direct.cpp).
 //
 // PRENAM names the instances (looked up on the component file, names compared to 0.01);
 // G (NROWG x sum NJ) is taken to ordered coordinates, G_o = G * blockdiag(PHI_k); column j

@@ -1,4 +1,4 @@
-// Device: the bridge between the model's plain column-major Dense<T> and Eigen.
+// The bridge between the model's plain column-major Dense<T> and Eigen.
 // Numeric code works on Eigen matrices; the model and the results stay Eigen-free.
 // Only numeric (and hunt) include this header.
 #pragma once

@@ -1,4 +1,4 @@
-// Device: symmetric diagonal equilibration of a pencil (lambda A + B).
+// Symmetric diagonal equilibration of a pencil (lambda A + B).
 // D A D and D B D have the same eigenvalues; eigenvectors map back as w = D w'. A plain
 // (not conjugate) diagonal congruence keeps the structure of T^T A T. Ruiz's iteration:
 // scale row and column i by 1/sqrt(max(|A_i.|, |B_i.|)) a few times, with the scales rounded

@@ -1,4 +1,4 @@
-// Device: dense generalized eigensolvers on LAPACK's QZ (dggev / zggev), in the style of
+// Dense generalized eigensolvers on LAPACK's QZ (dggev / zggev), in the style of
 // Spectra's solver classes: compute() returns a status, accessors give the results.
 //
 // They solve the LAPACK problem  A x = lambda B x  (lambda = alpha / beta). DYNALIST's

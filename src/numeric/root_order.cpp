@@ -1,3 +1,4 @@
+// The mode order (segment 1) and the print order (segment 3) of METHOD.md.
 #include "numeric/root_order.hpp"
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-// Device: the two orders of METHOD.md.
+// The two orders of METHOD.md.
 //  - mode order (segment 1, what MODES counts): ascending modulus, moduli equal within a
 //    relative 1e-10 count as equal (so a conjugate pair is one modulus); within equal
 //    modulus the negative imaginary part first.

@@ -1,4 +1,4 @@
-// Device: the first-order (state) form of METHOD.md and its eigenproblem.
+// The first-order (state) form of METHOD.md and its eigenproblem.
 //
 //     A = | C  M |      B = | K   0 |      (lambda A + B) z = 0
 //         | M  0 |          | 0  -M |

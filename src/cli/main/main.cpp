@@ -1,3 +1,4 @@
+// The dynalist executable: the signal set-up a job needs, then cli::main.
 #include <csignal>
 
 #include "cli/app.hpp"
