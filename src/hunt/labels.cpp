@@ -50,8 +50,27 @@ std::string phase_words(double phase, bool in_degrees) {
   return buf;
 }
 
-Reading read_shape(const std::vector<cdouble>& x) {
+// The damper nodes per truck of a shape (vehicle.hpp: each truck's coordinates 9.. after its
+// 8): 18 entries without nodes, 18 + 2 k with k per truck.
+int nodes_per_truck(std::size_t entries) {
+  return entries >= 18 && (entries - 18) % 2 == 0 ? static_cast<int>((entries - 18) / 2) : -1;
+}
+
+// The shape without the massless damper nodes: what the labels read is how the masses move.
+std::vector<cdouble> without_damper_nodes(const std::vector<cdouble>& x) {
+  const int k = nodes_per_truck(x.size());
+  if (k <= 0) return x;
+  std::vector<cdouble> out;
+  out.reserve(18);
+  out.insert(out.end(), x.begin(), x.begin() + 8);                // front truck
+  out.insert(out.end(), x.begin() + 8 + k, x.begin() + 10 + k);   // body
+  out.insert(out.end(), x.begin() + 10 + k, x.begin() + 18 + k);  // rear truck
+  return out;
+}
+
+Reading read_shape(const std::vector<cdouble>& shape) {
   Reading r;
+  const std::vector<cdouble> x = without_damper_nodes(shape);
   if (x.size() != 18) {
     r.family = "mode";
     return r;
@@ -131,7 +150,14 @@ double relative_gap(cdouble a, cdouble b) {
 
 }  // namespace
 
-std::string coordinate_label(int index) {
+std::string coordinate_label(int index, int nodes) {
+  // With damper nodes each truck's nodes follow its 8 coordinates.
+  if (nodes > 0) {
+    if (index >= 8 && index < 8 + nodes)
+      return "front truck, damper node " + std::to_string(index - 7);
+    if (index >= 18 + nodes) return "rear truck, damper node " + std::to_string(index - 17 - nodes);
+    if (index >= 8 + nodes) index -= nodes;
+  }
   if (index >= 0 && index < 6) return "front truck, " + std::string(truck_coordinates[at(index)]);
   if (index >= 10 && index < 16) {
     return "rear truck, " + std::string(truck_coordinates[at(index - 10)]);

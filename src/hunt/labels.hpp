@@ -12,8 +12,10 @@
 
 namespace dynalist::hunt {
 
-// "front truck, front wheelset lateral", "body lateral", ... for a 0-based index 0..17.
-std::string coordinate_label(int index);
+// "front truck, front wheelset lateral", "body lateral", ... for a 0-based index 0..17 of a
+// shape; with `nodes` damper nodes per truck (vehicle.hpp) each truck's nodes follow its 8
+// coordinates ("front truck, damper node 1").
+std::string coordinate_label(int index, int nodes = 0);
 
 // The labels of every mode, and which modes are one physical mode of the two trucks.
 struct ModeNames {

@@ -7,6 +7,8 @@
 #include <algorithm>
 
 #include "direct.hpp"
+#include "hunt/analysis.hpp"
+#include "hunt/labels.hpp"
 #include "hunt/sweep.hpp"
 #include "hunt/vehicle.hpp"
 #include "hunt/vehicle_file.hpp"
@@ -144,6 +146,33 @@ TEST(Maxwell, TheVehicleFileReadsTheOptionalSeriesStiffnesses) {
   EXPECT_THROW(parse_vehicle(negative, "v.json", bad), diag::InputError);
   ASSERT_FALSE(bad.all().empty());
   EXPECT_EQ(bad.all()[0].where.json_path, "/parameters/secondary_lateral_series_stiffness/value");
+}
+
+}  // namespace
+}  // namespace dynalist::hunt
+
+namespace dynalist::hunt {
+namespace {
+
+// With damper nodes the shapes have two more entries per node: the labels read how the masses
+// move (the nodes left out), and a shape's coordinates are named with the nodes in place.
+TEST(Maxwell, LabelsReadTheMassesAndNameTheNodes) {
+  EXPECT_EQ(coordinate_label(7, 1), "body yaw (front truck)");
+  EXPECT_EQ(coordinate_label(8, 1), "front truck, damper node 1");
+  EXPECT_EQ(coordinate_label(9, 1), "body lateral");
+  EXPECT_EQ(coordinate_label(11, 1), "rear truck, front wheelset lateral");
+  EXPECT_EQ(coordinate_label(19, 1), "rear truck, damper node 1");
+  EXPECT_EQ(coordinate_label(9), "body yaw");
+
+  Vehicle v = tvs14_vehicle();
+  v.secondary_lateral_series_stiffness = 2e5;
+  const VehicleModel model(v, -1);
+  const HuntResult r = analyze(model, {650, 700, 750}, 1, {}, 1e-3, SweepSolver::qz);
+  ASSERT_FALSE(r.names.labels.empty());
+  for (const std::string& label : r.names.labels)
+    EXPECT_NE(label.rfind("mode (", 0), 0u) << "a label from the shape, not a frequency: " << label;
+  ASSERT_TRUE(r.critical.has_value());
+  EXPECT_NE(r.label(r.critical->mode).find("truck frame lateral"), std::string::npos);
 }
 
 }  // namespace
