@@ -149,9 +149,13 @@ std::optional<T> GroupValues::scalar(const std::string& name) {
   return result;
 }
 
-std::optional<int> GroupValues::integer(const std::string& name) { return scalar<int>(name); }
+std::optional<int> GroupValues::integer(const std::string& name) {
+  return scalar<int>(name);
+}
 
-std::optional<double> GroupValues::real(const std::string& name) { return scalar<double>(name); }
+std::optional<double> GroupValues::real(const std::string& name) {
+  return scalar<double>(name);
+}
 
 long long GroupValues::vector_extent(const std::string& name) const {
   auto it = items_.find(name);
@@ -170,17 +174,6 @@ long long GroupValues::matrix_max_column(const std::string& name) const {
   long long extent = 0;
   for (const namelist::Item* item : it->second)
     extent = std::max(extent, item->subscripts.empty() ? 1 : item->subscripts[1].value);
-  return extent;
-}
-
-long long GroupValues::matrix_max_row(const std::string& name) const {
-  auto it = items_.find(name);
-  if (it == items_.end()) return 0;
-  long long extent = 0;
-  for (const namelist::Item* item : it->second) {
-    const long long first = item->subscripts.empty() ? 1 : item->subscripts[0].value;
-    extent = std::max(extent, first + item->count() - 1);
-  }
   return extent;
 }
 

@@ -29,7 +29,7 @@ struct VarSpec {
 // How an array's dimension came about, for the messages ("NJ=4").
 struct Extent {
   long long size = 0;
-  std::string why;  // e.g. "NJ=4", "NCON+NRIGS+NFREE=4", "the values given"
+  std::string why;     // e.g. "NJ=4", "NCON+NRIGS+NFREE=4", "the values given"
   bool from_values{};  // the values given set the size (then any number of them fits)
 };
 
@@ -47,10 +47,9 @@ class GroupValues {
   std::optional<double> real(const std::string& name);
 
   // Highest 1-based element a vector's lists reach (its length when that is "the number
-  // of values given"); for a matrix the highest row and column (rows from the lists).
+  // of values given"); for a matrix the highest column.
   long long vector_extent(const std::string& name) const;
   long long matrix_max_column(const std::string& name) const;
-  long long matrix_max_row(const std::string& name) const;
 
   // Fill from the lists; out is already sized. Count of distinct elements assigned.
   template <class T>
