@@ -45,6 +45,16 @@ bool detail::fits_field_length(long long words, const std::string& what,
   return false;
 }
 
+bool detail::report_faults(rules::Faults& faults, const GroupValues& values, const Origins& origins,
+                           card::Reporter& report) {
+  for (const rules::Fault& f : faults)
+    report.error(f.index > 0 ? origins.of(f.variable, f.index) : values.where(f.variable),
+                 f.message);
+  const bool none = faults.empty();
+  faults.clear();
+  return none;
+}
+
 void build_steps(const namelist::Input& input, card::Reporter& report, Run& run) {
   run.title = input.title;
   run.title_card = input.title_card;

@@ -1,10 +1,8 @@
 // $COMPO -> Component: NJ x NJ AMASS/DAMP/STIFF (mirrored when ISYMC/ISYMK=0),
 // PHI NJ x (NCON+NRIGS+NFREE), NCORCN the NFREE free coordinates.
 #include <array>
-#include <set>
 
 #include "deck/build_groups.hpp"
-#include "deck/group_values.hpp"
 #include "deck/limits.hpp"
 
 namespace dynalist::deck::detail {
@@ -51,38 +49,14 @@ Component build_component(const namelist::Group& compo, card::Reporter& report, 
   c.isymc = v.integer("ISYMC").value_or(1);
   c.isymk = v.integer("ISYMK").value_or(1);
 
-  bool sizes_ok = true;
-  if (!nj) {
+  if (!nj)
     report.error(compo.where, "$COMPO without NJ (the number of coordinates of the component)");
-    sizes_ok = false;
-  } else if (*nj < 1 || *nj > limits::kMaxNJ) {
-    report.error(v.where("NJ"), "NJ=" + std::to_string(*nj) + " is out of range 1.." +
-                                    std::to_string(limits::kMaxNJ) + " (limit of this program)");
-    sizes_ok = false;
-  } else {
-    c.nj = *nj;
-  }
-  for (const char* name : {"NCON", "NRIGS", "NFREE"}) {
-    const int value = name[1] == 'C' ? c.ncon : name[1] == 'R' ? c.nrigs : c.nfree;
-    if (value < 0 || value > limits::kMaxOrdered) {
-      report.error(v.where(name), std::string(name) + "=" + std::to_string(value) +
-                                      " is out of range 0.." + std::to_string(limits::kMaxOrdered));
-      sizes_ok = false;
-    }
-  }
+  rules::Faults faults;
+  const bool sizes_ok =
+      rules::check_component_sizes(nj, c.ncon, c.nrigs, c.nfree, rules::Spelling::deck, faults);
+  report_faults(faults, v, origins, report);
+  if (nj && *nj >= 1 && *nj <= limits::kMaxNJ) c.nj = *nj;
   const long long ordered = static_cast<long long>(c.ncon) + c.nrigs + c.nfree;
-  if (sizes_ok && ordered > limits::kMaxOrdered) {
-    report.error(v.where("NFREE"), "NCON+NRIGS+NFREE=" + std::to_string(ordered) +
-                                       " is more than " + std::to_string(limits::kMaxOrdered));
-    sizes_ok = false;
-  }
-  if (sizes_ok && c.nfree > c.nj) {
-    report.error(v.where("NFREE"),
-                 "NFREE=" + std::to_string(c.nfree) + " is more than NJ=" + std::to_string(c.nj));
-  }
-  if (sizes_ok && ordered == 0) {
-    report.error(compo.where, "NCON+NRIGS+NFREE is 0: the component has no coordinates to keep");
-  }
   if (!sizes_ok) return c;  // nothing can be sized
   if (!fits_field_length(limits::component_words(c.nj, ordered),
                          "NJ=" + std::to_string(c.nj) + ", NCON+NRIGS+NFREE=" +
@@ -122,29 +96,20 @@ Component build_component(const namelist::Group& compo, card::Reporter& report, 
     report.error(v.where("NFREE"), "NFREE=" + std::to_string(c.nfree) +
                                        " but NCORCN (the free coordinates) is not given");
   } else if (v.given("NCORCN")) {
+    rules::Faults ncorcn;
     const long long given = v.vector_extent("NCORCN");
     if (given > c.nfree) {
-      report.error(v.where("NCORCN"), "NCORCN has " + std::to_string(given) +
-                                          " values but NFREE=" + std::to_string(c.nfree));
+      rules::count_mismatch("NCORCN", given, "values", "NFREE", c.nfree, "NCORCN",
+                            rules::Spelling::deck, ncorcn);
     } else {
       const long long distinct =
           v.fill_vector("NCORCN", c.ncorcn, {c.nfree, "NFREE=" + std::to_string(c.nfree)});
-      if (distinct != c.nfree)
-        report.error(v.where("NCORCN"), "NCORCN has " + std::to_string(distinct) +
-                                            " values but NFREE=" + std::to_string(c.nfree));
-      std::set<int> seen;
-      for (std::size_t k = 0; k < c.ncorcn.size(); ++k) {
-        const int value = c.ncorcn[k];
-        const diag::SourceRef at = origins.of("NCORCN", static_cast<int>(k) + 1);
-        if (value == 0 && distinct != c.nfree) continue;  // already reported as missing
-        if (value < 1 || value > c.nj)
-          report.error(at, "NCORCN(" + std::to_string(k + 1) + ")=" + std::to_string(value) +
-                               " is not a coordinate 1.." + std::to_string(c.nj) + " (NJ)");
-        else if (!seen.insert(value).second)
-          report.error(at, "NCORCN(" + std::to_string(k + 1) + ")=" + std::to_string(value) +
-                               " repeats a free coordinate");
-      }
+      rules::count_mismatch("NCORCN", distinct, "values", "NFREE", c.nfree, "NCORCN",
+                            rules::Spelling::deck, ncorcn);
+      rules::check_free_coordinates(c.ncorcn, c.nj, distinct != c.nfree, rules::Spelling::deck,
+                                    ncorcn);
     }
+    report_faults(ncorcn, v, origins, report);
   }
   return c;
 }

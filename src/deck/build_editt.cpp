@@ -4,8 +4,6 @@
 #include <array>
 
 #include "deck/build_groups.hpp"
-#include "deck/group_values.hpp"
-#include "deck/limits.hpp"
 
 namespace dynalist::deck::detail {
 
@@ -24,24 +22,16 @@ Segment2 build_edit(const namelist::Group& editt, card::Reporter& report, Origin
     return s;
   }
   const long long n = v.vector_extent("NMODE2");
-  if (n > limits::kMaxComponents) {
-    report.error(v.where("NMODE2"), "NMODE2 has " + std::to_string(n) + " elements; at most " +
-                                        std::to_string(limits::kMaxComponents) + " components");
+  rules::Faults faults;
+  if (!rules::check_mode_counts_length(n, "NMODE2", rules::Spelling::deck, faults)) {
+    report_faults(faults, v, origins, report);
     return s;
   }
   s.nmode2.assign(static_cast<std::size_t>(n), 0);
   v.fill_vector("NMODE2", s.nmode2, {n, "the number of values given", true});
-  int max_modes = 0;
-  for (std::size_t i = 0; i < s.nmode2.size(); ++i) {
-    const int m = s.nmode2[i];
-    const diag::SourceRef at = origins.of("NMODE2", static_cast<int>(i) + 1);
-    if (m < 0 || m > limits::kMaxModes) {
-      report.error(at, "NMODE2(" + std::to_string(i + 1) + ")=" + std::to_string(m) +
-                           " is out of range 0.." + std::to_string(limits::kMaxModes));
-      s.nmode2[i] = 0;
-    }
-    max_modes = std::max(max_modes, s.nmode2[i]);
-  }
+  rules::check_mode_counts(s.nmode2, rules::Spelling::deck, faults);
+  report_faults(faults, v, origins, report);
+  const int max_modes = s.nmode2.empty() ? 0 : *std::max_element(s.nmode2.begin(), s.nmode2.end());
   IntMatrix modes(max_modes, static_cast<int>(n));
   v.fill_matrix("MODES", modes, {max_modes, "the largest NMODE2 is " + std::to_string(max_modes)},
                 {n, "NMODE2 has " + std::to_string(n) + " elements"});

@@ -5,7 +5,9 @@
 #include <optional>
 
 #include "card/reporter.hpp"
+#include "deck/group_values.hpp"
 #include "deck/model.hpp"
+#include "deck/model_rules.hpp"
 #include "namelist/input.hpp"
 
 namespace dynalist::deck::detail {
@@ -21,5 +23,11 @@ Segment3 build_synthesis(const namelist::Group& syn, card::Reporter& report, Ori
 // True if it fits (or there is no CM).
 bool fits_field_length(long long words, const std::string& what, const diag::SourceRef& where,
                        const std::optional<JobCard>& job_card, card::Reporter& report);
+
+// Reports the model rules' faults (deck/model_rules.hpp) at the card and column of their
+// variable: an element where it was assigned, a variable where it was (last) given, the
+// group's head for the group itself. Clears them; true if there were none.
+bool report_faults(rules::Faults& faults, const GroupValues& values, const Origins& origins,
+                   card::Reporter& report);
 
 }  // namespace dynalist::deck::detail

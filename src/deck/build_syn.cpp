@@ -3,7 +3,6 @@
 #include <array>
 
 #include "deck/build_groups.hpp"
-#include "deck/group_values.hpp"
 #include "deck/limits.hpp"
 
 namespace dynalist::deck::detail {
@@ -26,23 +25,20 @@ Segment3 build_synthesis(const namelist::Group& syn, card::Reporter& report, Ori
   s.ifout = v.integer("IFOUT").value_or(0);
   const std::optional<int> ncomp = v.integer("NCOMP");
   const std::optional<int> nrowg = v.integer("NROWG");
-  bool ok = true;
-  if (!ncomp) {
+  rules::Faults faults;
+  bool ok = ncomp && nrowg;
+  if (!ncomp)
     report.error(syn.where, "$SYN without NCOMP (the number of component instances)");
+  else if (!rules::in_range("NCOMP", 0, *ncomp, 1, limits::kMaxComponents, "",
+                            rules::Spelling::deck, faults))
     ok = false;
-  } else if (*ncomp < 1 || *ncomp > limits::kMaxComponents) {
-    report.error(v.where("NCOMP"), "NCOMP=" + std::to_string(*ncomp) + " is out of range 1.." +
-                                       std::to_string(limits::kMaxComponents));
-    ok = false;
-  }
-  if (!nrowg) {
+  report_faults(faults, v, origins, report);
+  if (!nrowg)
     report.error(syn.where, "$SYN without NROWG (the number of rows of G)");
+  else if (!rules::in_range("NROWG", 0, *nrowg, 1, limits::kMaxRowsG, "", rules::Spelling::deck,
+                            faults))
     ok = false;
-  } else if (*nrowg < 1 || *nrowg > limits::kMaxRowsG) {
-    report.error(v.where("NROWG"), "NROWG=" + std::to_string(*nrowg) + " is out of range 1.." +
-                                       std::to_string(limits::kMaxRowsG));
-    ok = false;
-  }
+  report_faults(faults, v, origins, report);
 
   if (ok) {
     s.ncomp = *ncomp;
@@ -54,9 +50,10 @@ Segment3 build_synthesis(const namelist::Group& syn, card::Reporter& report, Ori
       const long long given = v.vector_extent("PRENAM");
       const long long distinct =
           v.fill_vector("PRENAM", s.prenam, {s.ncomp, "NCOMP=" + std::to_string(s.ncomp)});
-      if (given <= s.ncomp && distinct != s.ncomp)
-        report.error(v.where("PRENAM"), "PRENAM has " + std::to_string(distinct) +
-                                            " names but NCOMP=" + std::to_string(s.ncomp));
+      if (given <= s.ncomp)
+        rules::count_mismatch("PRENAM", distinct, "names", "NCOMP", s.ncomp, "PRENAM",
+                              rules::Spelling::deck, faults);
+      report_faults(faults, v, origins, report);
     }
   }
 
@@ -71,32 +68,16 @@ Segment3 build_synthesis(const namelist::Group& syn, card::Reporter& report, Ori
     cols_why = "the highest column of G given (IARANG is not given)";
     report.error(syn.where, "$SYN without IARANG (the order of G's columns)");
   }
-  if (cols > limits::kMaxColumnsG) {
-    report.error(v.given("IARANG") ? v.where("IARANG") : v.where("G"),
-                 "G would have " + std::to_string(cols) + " columns; at most " +
-                     std::to_string(limits::kMaxColumnsG));
+  if (!rules::check_g_columns(cols, v.given("IARANG") ? "IARANG" : "G", faults)) {
+    report_faults(faults, v, origins, report);
     return s;
   }
   if (v.given("IARANG")) {
     s.iarang.assign(static_cast<std::size_t>(cols), 0);
     v.fill_vector("IARANG", s.iarang, {cols, "the number of values given", true});
-    std::vector<int> where_seen(static_cast<std::size_t>(cols), 0);
-    for (std::size_t k = 0; k < s.iarang.size(); ++k) {
-      const int value = s.iarang[k];
-      const diag::SourceRef at = origins.of("IARANG", static_cast<int>(k) + 1);
-      const std::string el = "IARANG(" + std::to_string(k + 1) + ")=" + std::to_string(value);
-      if (value < 1 || value > cols) {
-        report.error(at, el + " is out of range 1.." + std::to_string(cols) +
-                             ": IARANG must be a permutation of 1.." + std::to_string(cols));
-      } else if (where_seen[static_cast<std::size_t>(value - 1)]) {
-        report.error(at, el + " repeats IARANG(" +
-                             std::to_string(where_seen[static_cast<std::size_t>(value - 1)]) +
-                             "): IARANG must be a permutation of 1.." + std::to_string(cols));
-      } else {
-        where_seen[static_cast<std::size_t>(value - 1)] = static_cast<int>(k) + 1;
-      }
-    }
+    rules::check_permutation(s.iarang, false, rules::Spelling::deck, faults);
   }
+  report_faults(faults, v, origins, report);
   if (!ok) return s;
   s.nrowg = *nrowg;
   if (cols < s.nrowg) {
@@ -105,10 +86,8 @@ Segment3 build_synthesis(const namelist::Group& syn, card::Reporter& report, Ori
                                        "); G needs at least NROWG columns");
     return s;
   }
-  if (static_cast<long long>(s.nrowg) * cols > limits::kMaxElementsG) {
-    report.error(v.where("NROWG"), "G would have " + std::to_string(s.nrowg * cols) +
-                                       " elements; at most " +
-                                       std::to_string(limits::kMaxElementsG));
+  if (!rules::check_g_elements(s.nrowg, cols, "NROWG", faults)) {
+    report_faults(faults, v, origins, report);
     return s;
   }
   if (!fits_field_length(

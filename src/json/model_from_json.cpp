@@ -1,11 +1,12 @@
 // run_from_json: a "dynalist-model" file to a deck::Run, with every error naming the JSON
-// path of the offending value, all of them collected before InputError is thrown. The same
-// limits as the deck builder (deck/limits.hpp) and the same counts that must agree.
+// path of the offending value, all of them collected before InputError is thrown. The model
+// rules (limits, counts that agree, IARANG a permutation) are the deck builder's:
+// deck/model_rules.hpp; the rules of JSON itself (types, keys, array shapes) are here.
 #include <cstdint>
 #include <nlohmann/json.hpp>
-#include <set>
 
 #include "deck/limits.hpp"
+#include "deck/model_rules.hpp"
 #include "json/model_json.hpp"
 #include "json/number_text.hpp"
 
@@ -15,6 +16,8 @@ namespace {
 
 using nlohmann::json;
 namespace limits = deck::limits;
+namespace rules = deck::rules;
+constexpr rules::Spelling kJson = rules::Spelling::json;
 
 std::string at(const std::string& path, const std::string& key) {
   return path + "/" + key;
@@ -53,6 +56,21 @@ class Reader {
   }
   void warning(const std::string& path, const std::string& message) {
     sink_.warning(ref(path), message);
+  }
+  std::size_t errors() const { return sink_.error_count(); }
+
+  // Places the model rules' faults under the object at `path`: a variable at its key, an
+  // element at its index there, the object itself at `path`. Clears them; true if there were
+  // none.
+  bool report(rules::Faults& faults, const std::string& path) {
+    for (const rules::Fault& f : faults) {
+      std::string p = f.variable.empty() ? path : at(path, rules::json_key(f.variable));
+      if (f.index > 0) p = at(p, static_cast<std::size_t>(f.index - 1));
+      error(p, f.message);
+    }
+    const bool none = faults.empty();
+    faults.clear();
+    return none;
   }
 
   // The object's keys must be among `known`: a misspelt key would otherwise be a silent
@@ -235,11 +253,11 @@ deck::Component read_component(Reader& r, const json& v, const std::string& path
     if (auto x = r.name(*n, at(path, "name"))) c.comnam = *x;
     o.set("COMNAM", 1, 1, r.ref(at(path, "name")));
   }
-  const auto nj = r.int_field(v, path, "nj", std::nullopt, 1, limits::kMaxNJ);
+  const auto nj = r.int_field(v, path, "nj", std::nullopt, INT32_MIN, INT32_MAX);
   const auto ifout = r.int_field(v, path, "ifout", 0, INT32_MIN, INT32_MAX);
-  const auto ncon = r.int_field(v, path, "ncon", 0, 0, limits::kMaxOrdered);
-  const auto nrigs = r.int_field(v, path, "nrigs", 0, 0, limits::kMaxOrdered);
-  const auto nfree = r.int_field(v, path, "nfree", 0, 0, limits::kMaxOrdered);
+  const auto ncon = r.int_field(v, path, "ncon", 0, INT32_MIN, INT32_MAX);
+  const auto nrigs = r.int_field(v, path, "nrigs", 0, INT32_MIN, INT32_MAX);
+  const auto nfree = r.int_field(v, path, "nfree", 0, INT32_MIN, INT32_MAX);
   const auto isymc = r.int_field(v, path, "isymc", 1, 0, 1);
   const auto isymk = r.int_field(v, path, "isymk", 1, 0, 1);
   for (const char* k : {"nj", "ifout", "ncon", "nrigs", "nfree", "isymc", "isymk"}) {
@@ -251,23 +269,15 @@ deck::Component read_component(Reader& r, const json& v, const std::string& path
   c.isymc = isymc.value_or(1);
   c.isymk = isymk.value_or(1);
   if (!nj || !ncon || !nrigs || !nfree) return c;  // sizes unknown: the matrices cannot be checked
+  rules::Faults sizes;
+  const bool sized = rules::check_component_sizes(*nj, *ncon, *nrigs, *nfree, kJson, sizes);
+  r.report(sizes, path);
+  if (!sized) return c;
   c.nj = *nj;
   c.ncon = *ncon;
   c.nrigs = *nrigs;
   c.nfree = *nfree;
   const long long ordered = static_cast<long long>(c.ncon) + c.nrigs + c.nfree;
-  if (ordered > limits::kMaxOrdered) {
-    r.error(at(path, "nfree"), "ncon+nrigs+nfree=" + std::to_string(ordered) + " is more than " +
-                                   std::to_string(limits::kMaxOrdered));
-    return c;
-  }
-  if (ordered == 0) {
-    r.error(path, "ncon+nrigs+nfree is 0: the component has no coordinates to keep");
-  }
-  if (c.nfree > c.nj) {
-    r.error(at(path, "nfree"),
-            "nfree=" + std::to_string(c.nfree) + " is more than nj=" + std::to_string(c.nj));
-  }
   c.amass = r.matrix(v, path, "mass", c.nj, c.nj, true, "AMASS", o);
   c.damp = r.matrix(v, path, "damping", c.nj, c.nj, false, "DAMP", o);
   c.stiff = r.matrix(v, path, "stiffness", c.nj, c.nj, false, "STIFF", o);
@@ -277,17 +287,13 @@ deck::Component read_component(Reader& r, const json& v, const std::string& path
 
   const std::string fp = at(path, "free_coordinates");
   if (const json* f = r.array(v, path, "free_coordinates", c.nfree > 0)) {
-    c.ncorcn = r.int_list(*f, fp, 1, c.nj, "NCORCN", 1, o);
-    if (c.ncorcn.size() != static_cast<std::size_t>(c.nfree)) {
-      r.error(fp, "has " + std::to_string(c.ncorcn.size()) + " coordinates; nfree is " +
-                      std::to_string(c.nfree));
-    }
-    std::set<int> seen;
-    for (std::size_t k = 0; k < c.ncorcn.size(); ++k) {
-      if (c.ncorcn[k] != 0 && !seen.insert(c.ncorcn[k]).second) {
-        r.error(at(fp, k), "coordinate " + std::to_string(c.ncorcn[k]) + " is listed twice");
-      }
-    }
+    const std::size_t before = r.errors();
+    c.ncorcn = r.int_list(*f, fp, INT32_MIN, INT32_MAX, "NCORCN", 1, o);
+    rules::Faults faults;
+    rules::count_mismatch("NCORCN", static_cast<long long>(c.ncorcn.size()), "values", "NFREE",
+                          c.nfree, "NCORCN", kJson, faults);
+    rules::check_free_coordinates(c.ncorcn, c.nj, r.errors() != before, kJson, faults);
+    r.report(faults, path);
   }
   return c;
 }
@@ -297,9 +303,10 @@ deck::Segment2 read_edit(Reader& r, const json& v, const std::string& path, deck
   const json* modes = r.array(v, path, "modes", true);
   if (!modes) return s;
   const std::string mp = at(path, "modes");
-  if (modes->size() > static_cast<std::size_t>(limits::kMaxComponents)) {
-    r.error(mp, "has " + std::to_string(modes->size()) + " components; at most " +
-                    std::to_string(limits::kMaxComponents));
+  rules::Faults faults;
+  if (!rules::check_mode_counts_length(static_cast<long long>(modes->size()), "MODES", kJson,
+                                       faults)) {
+    r.report(faults, path);
     return s;
   }
   for (std::size_t i = 0; i < modes->size(); ++i) {
@@ -323,7 +330,9 @@ deck::Segment2 read_edit(Reader& r, const json& v, const std::string& path, deck
   for (const auto& m : s.modes) s.nmode2.push_back(static_cast<int>(m.size()));
   const std::string np = at(path, "nmode2");
   if (const json* nmode2 = r.array(v, path, "nmode2", false)) {
-    const auto given = r.int_list(*nmode2, np, 0, limits::kMaxModes, "NMODE2", 1, o);
+    auto given = r.int_list(*nmode2, np, INT32_MIN, INT32_MAX, "NMODE2", 1, o);
+    rules::check_mode_counts(given, kJson, faults);
+    r.report(faults, path);
     if (given.size() != s.modes.size()) {
       r.error(np, "has " + std::to_string(given.size()) + " values but \"modes\" has " +
                       std::to_string(s.modes.size()) + " components");
@@ -362,58 +371,51 @@ deck::Segment3 read_synthesis(Reader& r, const json& v, const std::string& path,
   s.ncomp = static_cast<int>(s.prenam.size());
   if (const json* n = r.field(v, path, "ncomp", false)) {
     o.set("NCOMP", 1, 1, r.ref(at(path, "ncomp")));
-    if (auto x = r.integer(*n, at(path, "ncomp"), 1, limits::kMaxComponents)) {
-      if (*x != s.ncomp && !s.prenam.empty()) {
-        r.error(at(path, "ncomp"), "ncomp=" + std::to_string(*x) + " but prenam has " +
-                                       std::to_string(s.ncomp) + " names");
-      }
+    rules::Faults faults;
+    if (auto x = r.integer(*n, at(path, "ncomp"), INT32_MIN, INT32_MAX);
+        x && rules::in_range("NCOMP", 0, *x, 1, limits::kMaxComponents, "", kJson, faults)) {
+      if (!s.prenam.empty())
+        rules::count_mismatch("PRENAM", s.ncomp, "names", "NCOMP", *x, "NCOMP", kJson, faults);
       s.ncomp = static_cast<int>(*x);
     }
+    r.report(faults, path);
   }
 
   const std::string ip = at(path, "iarang");
   const json* iarang = r.array(v, path, "iarang", true);
   const json* g = r.array(v, path, "constraints", true);
   if (!iarang || !g) return s;
-  if (iarang->size() > static_cast<std::size_t>(limits::kMaxColumnsG)) {
-    r.error(ip, "has " + std::to_string(iarang->size()) + " values; at most " +
-                    std::to_string(limits::kMaxColumnsG) + " columns of G");
+  rules::Faults faults;
+  if (!rules::check_g_columns(static_cast<long long>(iarang->size()), "IARANG", faults)) {
+    r.report(faults, path);
     return s;
   }
   const int cols = static_cast<int>(iarang->size());
-  s.iarang = r.int_list(*iarang, ip, 1, cols, "IARANG", 1, o);
-  std::vector<int> first(static_cast<std::size_t>(cols) + 1, -1);
-  for (std::size_t k = 0; k < s.iarang.size(); ++k) {
-    const int x = s.iarang[k];
-    if (x < 1) continue;
-    if (first[static_cast<std::size_t>(x)] >= 0) {
-      r.error(at(ip, k), "value " + std::to_string(x) + " repeats iarang/" +
-                             std::to_string(first[static_cast<std::size_t>(x)]) +
-                             ": iarang must be a permutation of 1.." + std::to_string(cols));
-    } else {
-      first[static_cast<std::size_t>(x)] = static_cast<int>(k);
-    }
-  }
+  const std::size_t before = r.errors();
+  s.iarang = r.int_list(*iarang, ip, INT32_MIN, INT32_MAX, "IARANG", 1, o);
+  rules::check_permutation(s.iarang, r.errors() != before, kJson, faults);
+  r.report(faults, path);
 
   const std::string gp = at(path, "constraints");
   long long rows = static_cast<long long>(g->size());
   if (const json* n = r.field(v, path, "nrowg", false)) {
     o.set("NROWG", 1, 1, r.ref(at(path, "nrowg")));
-    if (auto x = r.integer(*n, at(path, "nrowg"), 1, limits::kMaxRowsG)) {
+    if (auto x = r.integer(*n, at(path, "nrowg"), INT32_MIN, INT32_MAX);
+        x && rules::in_range("NROWG", 0, *x, 1, limits::kMaxRowsG, "", kJson, faults)) {
       if (*x != rows) {
         r.error(at(path, "nrowg"), "nrowg=" + std::to_string(*x) + " but constraints has " +
                                        std::to_string(rows) + " rows");
       }
     }
   }
+  r.report(faults, path);
   if (rows < 1 || rows > limits::kMaxRowsG) {
     r.error(gp, "has " + std::to_string(rows) + " rows; 1.." + std::to_string(limits::kMaxRowsG) +
                     " allowed");
     return s;
   }
-  if (rows * cols > limits::kMaxElementsG) {
-    r.error(gp, "G would have " + std::to_string(rows * cols) + " elements; at most " +
-                    std::to_string(limits::kMaxElementsG));
+  if (!rules::check_g_elements(rows, cols, "G", faults)) {
+    r.report(faults, path);
     return s;
   }
   s.nrowg = static_cast<int>(rows);
