@@ -1,8 +1,10 @@
 # Modules, dependencies one way:
 # io (files), diag -> card -> namelist -> deck -> numeric -> {tape, listing, json,
 # hunt/continuation} -> hunt -> cli
+# model (the segments' plain inputs and faults) sits below both deck and numeric.
 # archive (listing reader, compare, fix) needs only deck and io; cli uses it.
 add_subdirectory(io)
+add_subdirectory(model)
 add_subdirectory(diag)
 add_subdirectory(card)
 add_subdirectory(namelist)

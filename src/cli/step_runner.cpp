@@ -119,8 +119,7 @@ class JobRunner {
  private:
   void segment1(const deck::Step& step, const deck::Segment1& s) {
     listing::print_component(p_, s.component);
-    numeric::ComponentData data =
-        numeric::compute_component_modes(s.component, step.origins, sink_);
+    numeric::ComponentData data = checked(numeric::compute_component_modes(s.component), step);
     note_infinite_roots(step, s, data);
     if (s.component.ifout != 0) listing::print_component_intermediate(p_, s.component, data);
     tape::Tape file{tape::Kind::component_data, {}};
@@ -169,6 +168,13 @@ class JobRunner {
       sink_.note(at, what + ", " + std::to_string(data.eigenvalues.size()) + " finite mode(s)");
   }
 
+  // A segment's result, or its faults reported at the step's cards (and InputError thrown).
+  template <class T>
+  T checked(numeric::Outcome<T> outcome, const deck::Step& step) {
+    deck::report_faults(outcome.faults(), step.origins, sink_);
+    return std::move(outcome).value();
+  }
+
   static std::string listing_name(double name) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "%.2f", name);
@@ -182,7 +188,7 @@ class JobRunner {
                   "segment 2 needs a component data file, and the tape directory has none");
       throw diag::InputError("no component data file");
     }
-    auto edited = numeric::edit_modes(file->components, s, step.origins, sink_);
+    auto edited = checked(numeric::edit_modes(file->components, s), step);
     listing::print_segment2_summary(p_, edited);
     tapes_.stage_edited_file(tape::Tape{tape::Kind::edited, std::move(edited)});
   }
@@ -199,9 +205,9 @@ class JobRunner {
     listing::print_synthesis_input(p_, s);
     numeric::SynthesisOptions options;
     options.keep_system_matrices = s.ifout != 0;  // only IFOUT=1 prints A_s and B_s
-    numeric::Coupling coupling = numeric::couple(file->components, s, step.origins, sink_);
+    numeric::Coupling coupling = checked(numeric::couple(file->components, s), step);
     s.g = deck::Matrix();
-    auto result = numeric::synthesize(std::move(coupling), step.origins, sink_, options);
+    auto result = checked(numeric::synthesize(std::move(coupling), options), step);
     listing::print_segment3_summary(p_, result);
     if (result.massless.singular()) {
       sink_.note(step.where, "the synthesized system has " +

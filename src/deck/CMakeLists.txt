@@ -1,1 +1,1 @@
-dynalist_module(deck dynalist_namelist)
+dynalist_module(deck dynalist_namelist dynalist_model)

@@ -12,6 +12,8 @@
 
 #include "deck/matrix.hpp"
 #include "diag/diagnostic.hpp"
+#include "model/input_fault.hpp"
+#include "model/steps.hpp"
 
 namespace dynalist::deck {
 
@@ -26,8 +28,8 @@ struct ControlCard {
 
 // JOB,CM250000,T300,P2.  CM and T are octal on the card; stored here converted.
 struct JobCard {
-  std::string name;                    // "JOB"
-  std::optional<long long> cm_words;   // field length in words (card: octal)
+  std::string name;                             // "JOB"
+  std::optional<long long> cm_words;            // field length in words (card: octal)
   std::optional<long long> time_limit_seconds;  // CPU seconds (card: octal)
   std::optional<int> priority;
   int card = 0;
@@ -36,7 +38,7 @@ struct JobCard {
 struct JobDeck {
   std::vector<ControlCard> control_cards;  // every control card, in order, job card included
   std::optional<JobCard> job;
-  bool had_separators = false;   // the deck had 7/8/9 (or was pure DYNALIST input if false)
+  bool had_separators = false;          // the deck had 7/8/9 (or was pure DYNALIST input if false)
   bool had_end_of_information = false;  // a 6/7/8/9 was punched (else it was implied)
 };
 
@@ -74,41 +76,22 @@ class Origins {
   std::unordered_map<std::uint64_t, Compact> elements_;
 };
 
+// Reports each fault a numeric segment returned as an error at its value's card and column
+// (or at its fallback's, when the input has no origin for the value), then throws
+// InputError if there was any.
+void report_faults(const model::InputFaults& faults, const Origins& origins, diag::Sink& sink);
+
 // ---- the steps -------------------------------------------------------------------------
 
-// $COMPO: one component for segment 1. Matrices are NJ x NJ after ISYMC/ISYMK mirroring;
-// phi is NJ x (NCON+NRIGS+NFREE). ncorcn holds NFREE 1-based coordinate numbers.
-struct Component {
-  double comnam = 0.0;
-  int nj = 0;
-  int ifout = 0;
-  int ncon = 0;
-  int nrigs = 0;
-  int nfree = 0;
-  int isymc = 1;
-  int isymk = 1;
-  Matrix amass, damp, stiff, phi;
-  std::vector<int> ncorcn;
-};
+using model::Component;
 
 struct Segment1 {  // $START NTYPE=1  + $COMPO
   int newtap = 0;  // 0: new component data file; otherwise append
   Component component;
 };
 
-struct Segment2 {  // $START NTYPE=2  + $EDITT
-  std::vector<int> nmode2;              // one per component on the file
-  std::vector<std::vector<int>> modes;  // modes[i]: the NMODE2(i) 1-based modes kept of component i
-};
-
-struct Segment3 {  // $START NTYPE=3  + $SYN
-  int ifout = 0;
-  int ncomp = 0;
-  int nrowg = 0;
-  std::vector<double> prenam;  // NCOMP component names
-  Matrix g;                    // NROWG x (sum of the instances' NJ)
-  std::vector<int> iarang;     // 1-based, a permutation of 1..cols(g)
-};
+using model::Segment2;  // $START NTYPE=2  + $EDITT
+using model::Segment3;  // $START NTYPE=3  + $SYN
 
 struct Stop {};  // $START NTYPE=4
 
@@ -124,7 +107,7 @@ struct Step {
 struct Run {
   std::string source_file;  // deck or JSON file it was read from
   JobDeck job;
-  std::string title;        // the title card, columns 2-80, trailing blanks trimmed
+  std::string title;  // the title card, columns 2-80, trailing blanks trimmed
   int title_card = 0;
   std::vector<Step> steps;
 };

@@ -1,3 +1,5 @@
+// Origins: the card and column of every assigned value, and the numeric segments' faults
+// reported at them.
 #include <algorithm>
 
 #include "deck/model.hpp"
@@ -7,7 +9,9 @@ namespace dynalist::deck {
 // Subscripts are bounded by the deck limits (at most 100,000 columns of G), far inside the
 // 28 bits each gets here; the variable index takes the top 8 bits.
 std::uint64_t Origins::key(std::size_t variable, int i, int j) const {
-  auto u = [](int v) { return static_cast<std::uint64_t>(static_cast<std::uint32_t>(v) & 0x0FFFFFFFu); };
+  auto u = [](int v) {
+    return static_cast<std::uint64_t>(static_cast<std::uint32_t>(v) & 0x0FFFFFFFu);
+  };
   return (static_cast<std::uint64_t>(variable) << 56) | (u(i) << 28) | u(j);
 }
 
@@ -73,6 +77,14 @@ SourceRef Origins::of(const std::string& name, int i, int j) const {
 bool Origins::has(const std::string& name, int i, int j) const {
   auto v = find_variable(name);
   return v && elements_.count(key(*v, i, j)) != 0;
+}
+
+void report_faults(const model::InputFaults& faults, const Origins& origins, diag::Sink& sink) {
+  for (const model::InputFault& f : faults) {
+    const bool fall_back = !f.fallback.empty() && !origins.has(f.variable, f.i, f.j);
+    sink.error(fall_back ? origins.of(f.fallback) : origins.of(f.variable, f.i, f.j), f.message);
+  }
+  if (!faults.empty()) sink.throw_if_errors();
 }
 
 }  // namespace dynalist::deck

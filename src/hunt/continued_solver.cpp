@@ -104,8 +104,7 @@ void ContinuedSolver::State::truck_modes(double speed) {
     truck_started = start(truck, truck_a, truck_b);
   }
   if (!truck_started) {
-    diag::Sink sink;
-    file[0] = numeric::compute_component_modes(t, deck::Origins{}, sink);
+    file[0] = solved(numeric::compute_component_modes(t));
     return;
   }
   numeric::store_input(file[0], t);
@@ -140,11 +139,9 @@ bool ContinuedSolver::State::carry_modes(const numeric::Assembled<double>& sys) 
 std::optional<std::vector<ModeSample>> ContinuedSolver::State::solve(double speed) {
   set_steps(speed);
   truck_modes(speed);
-  diag::Sink sink;
-  const deck::Origins none;
-  auto kept = numeric::edit_modes(file, model.edit_step(), none, sink);
+  auto kept = solved(numeric::edit_modes(file, model.edit_step()));
   for (std::size_t i = 0; i < kept.size(); ++i) edited[i] = std::move(kept[i]);
-  if (!coupling) coupling = numeric::couple(edited, model.synthesis_step(), none, sink);
+  if (!coupling) coupling = solved(numeric::couple(edited, model.synthesis_step()));
   std::vector<MatrixXd> basis;
   for (const numeric::Instance& inst : coupling->instances) {
     auto b = numeric::real_mode_basis(*inst.data);

@@ -3,7 +3,6 @@
 
 #include <cmath>
 
-#include "diag/diagnostic.hpp"
 #include "numeric/segments.hpp"
 
 namespace dynalist::hunt {
@@ -13,19 +12,15 @@ VehicleModel::VehicleModel(Vehicle vehicle, int keep)
       keep_(keep < 0 ? truck_modes(vehicle_) : keep),
       edit_(build_edit(keep, truck_modes(vehicle_))),
       synthesis_(build_synthesis(vehicle_)) {
-  diag::Sink sink;
-  body_ = numeric::compute_component_modes(build_body(vehicle_), deck::Origins{}, sink);
+  body_ = solved(numeric::compute_component_modes(build_body(vehicle_)));
 }
 
 numeric::SynthesisResult VehicleModel::synthesize(double speed) const {
-  diag::Sink sink;
-  const deck::Origins none;
   std::vector<numeric::ComponentData> file;
   file.reserve(2);
-  file.push_back(numeric::compute_component_modes(build_truck(vehicle_, speed), none, sink));
+  file.push_back(solved(numeric::compute_component_modes(build_truck(vehicle_, speed))));
   file.push_back(body_);
-  const auto edited = numeric::edit_modes(file, edit_, none, sink);
-  return numeric::synthesize(edited, synthesis_, none, sink);
+  return solved(numeric::synthesize(solved(numeric::edit_modes(file, edit_)), synthesis_));
 }
 
 namespace {

@@ -3,12 +3,15 @@
 // keeping the chosen truck modes, segment 3 coupling front truck, body and rear truck.
 #pragma once
 
+#include <utility>
 #include <vector>
 
+#include "diag/diagnostic.hpp"
 #include "hunt/modes.hpp"
 #include "hunt/vehicle.hpp"
 #include "numeric/component_data.hpp"
 #include "numeric/results.hpp"
+#include "numeric/status.hpp"
 
 namespace dynalist::hunt {
 
@@ -35,6 +38,14 @@ class VehicleModel {
   deck::Segment2 edit_;
   deck::Segment3 synthesis_;
 };
+
+// A segment's result for the sweep. The vehicle file was checked before the sweep, so a fault
+// here has no card to name: it throws diag::InputError with its message.
+template <class T>
+T solved(numeric::Outcome<T> outcome) {
+  if (!outcome.ok()) throw diag::InputError(outcome.faults().front().message);
+  return std::move(outcome).value();
+}
 
 // A synthesis's roots (in print order) as hunting modes (see VehicleModel::solve): those for
 // which is_hunting_mode() holds, a root whose imaginary part is at rounding level as real.

@@ -1,1 +1,1 @@
-dynalist_module(json dynalist_numeric nlohmann_json::nlohmann_json)
+dynalist_module(json dynalist_numeric dynalist_deck nlohmann_json::nlohmann_json)

@@ -1,1 +1,1 @@
-dynalist_module(listing dynalist_numeric)
+dynalist_module(listing dynalist_numeric dynalist_deck)

@@ -1,1 +1,1 @@
-dynalist_module(numeric dynalist_deck Eigen3::Eigen dynalist_lapack)
+dynalist_module(numeric dynalist_model Eigen3::Eigen dynalist_lapack)

@@ -6,12 +6,12 @@
 #include <complex>
 #include <vector>
 
-#include "deck/matrix.hpp"
+#include "model/matrix.hpp"
 
 namespace dynalist::numeric {
 
 using cdouble = std::complex<double>;
-using ComplexMatrix = deck::Dense<cdouble>;
+using ComplexMatrix = model::Dense<cdouble>;
 
 // A singular mass found by segment 1 (a component's free mass) or segment 3 (the synthesized
 // system's): which directions are massless and how many roots at infinity they imply.
@@ -20,7 +20,7 @@ struct MasslessReport {
   int rank = 0;   // numerical rank of their mass (segment 1); order - massless (segment 3)
   // The massless directions in spatial coordinates (NJ, or the instances' sum of NJ, x count),
   // in reduced echelon form: a massless coordinate is a unit column.
-  deck::Matrix directions;
+  model::Matrix directions;
   int infinite_roots = 0;  // roots at infinity of the 1974 state form these imply
   bool singular() const { return directions.cols > 0; }
 };
@@ -28,8 +28,8 @@ struct MasslessReport {
 struct ComponentData {
   double name = 0.0;  // COMNAM
   int nj = 0, ncon = 0, nrigs = 0, nfree = 0;
-  deck::Matrix mass, damping, stiffness;  // NJ x NJ, spatial coordinates
-  deck::Matrix phi;                       // NJ x (NCON+NRIGS+NFREE)
+  model::Matrix mass, damping, stiffness;  // NJ x NJ, spatial coordinates
+  model::Matrix phi;                       // NJ x (NCON+NRIGS+NFREE)
   // Modes in METHOD.md order (ascending modulus, negative imaginary part first).
   std::vector<cdouble> eigenvalues;
   // 2*NFREE x modes: the right eigenvectors of (lambda A + B) z = 0 as they come out of
@@ -42,7 +42,7 @@ struct ComponentData {
   // reduced state form's infinite roots (massless.hpp), 2*NFREE x k real, lifted like the
   // modes. Segment 3 adds them to the kept modes of every instance, so that the synthesis
   // with every mode kept stays exact for the massless part; MODES does not count them.
-  deck::Matrix static_vectors;
+  model::Matrix static_vectors;
   // Segment 1's report of a singular free mass (the listing's; not on the tape).
   MasslessReport massless;
   // After segment 2: the 1-based segment-1 mode number of each kept column.

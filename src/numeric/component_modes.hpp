@@ -5,18 +5,18 @@
 
 #include <vector>
 
-#include "deck/model.hpp"
+#include "model/steps.hpp"
 #include "numeric/component_data.hpp"
 #include "numeric/eigen_bridge.hpp"
 
 namespace dynalist::numeric {
 
 // The component's input as its ComponentData holds it (name, sizes, M, C, K, PHI), no modes.
-void store_input(ComponentData& out, const deck::Component& c);
+void store_input(ComponentData& out, const model::Component& c);
 
 // The 2*NFREE state pencil (lambda A + B) z = 0 of the component's free coordinates:
 // PHI_f^T (M, C, K) PHI_f in the state form of state_form.hpp.
-void free_state_pencil(const deck::Component& c, MatrixXd& a, MatrixXd& b);
+void free_state_pencil(const model::Component& c, MatrixXd& a, MatrixXd& b);
 
 // The same for a component called again with the PHI, M and K of the last call (a speed
 // sweep's truck, whose speed changes C alone): PHI_f^T M PHI_f and PHI_f^T K PHI_f are kept
@@ -27,7 +27,7 @@ struct FreeStateCache {
   int first_free = -1;
   MatrixXd phi_f, mff, kff;
 };
-void free_state_pencil(const deck::Component& c, MatrixXd& a, MatrixXd& b, FreeStateCache& cache);
+void free_state_pencil(const model::Component& c, MatrixXd& a, MatrixXd& b, FreeStateCache& cache);
 
 // Stores a solution of that pencil into `out` as segment 1 does: every mode normalised so
 // that its lower half's component of largest modulus is exactly 1, each conjugate pair's

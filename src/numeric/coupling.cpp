@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <limits>
 #include <string>
+#include <utility>
 
 #include "numeric/massless.hpp"
 
@@ -28,11 +29,12 @@ std::string available_names(const std::vector<ComponentData>& file) {
   return out.empty() ? std::string("none") : out;
 }
 
-void find_instances(Coupling& cp, const std::vector<ComponentData>& file, const deck::Segment3& s,
-                    const deck::Origins& origins, diag::Sink& sink) {
+void find_instances(Coupling& cp, const std::vector<ComponentData>& file, const model::Segment3& s,
+                    InputFaults& faults) {
   if (s.ncomp != static_cast<int>(s.prenam.size())) {
-    sink.error(origins.of("NCOMP"), "NCOMP = " + std::to_string(s.ncomp) + " but PRENAM has " +
-                                        std::to_string(s.prenam.size()) + " name(s)");
+    faults.push_back(fault("NCOMP", 1, 1,
+                           "NCOMP = " + std::to_string(s.ncomp) + " but PRENAM has " +
+                               std::to_string(s.prenam.size()) + " name(s)"));
   }
   for (std::size_t k = 0; k < s.prenam.size(); ++k) {
     const ComponentData* found = nullptr;
@@ -43,10 +45,10 @@ void find_instances(Coupling& cp, const std::vector<ComponentData>& file, const 
       }
     }
     if (!found) {
-      sink.error(origins.of("PRENAM", static_cast<int>(k) + 1),
-                 "PRENAM(" + std::to_string(k + 1) + ") = " + f62(s.prenam[k]) +
-                     ": no such component on the component data file (it has " +
-                     available_names(file) + ")");
+      faults.push_back(fault("PRENAM", static_cast<int>(k) + 1, 1,
+                             "PRENAM(" + std::to_string(k + 1) + ") = " + f62(s.prenam[k]) +
+                                 ": no such component on the component data file (it has " +
+                                 available_names(file) + ")"));
       continue;
     }
     Instance inst;
@@ -59,39 +61,39 @@ void find_instances(Coupling& cp, const std::vector<ComponentData>& file, const 
     cp.ordered_total += inst.ordered;
     cp.instances.push_back(inst);
   }
-  sink.throw_if_errors();
 }
 
-void check_shapes(const Coupling& cp, const deck::Segment3& s, const deck::Origins& origins,
-                  diag::Sink& sink) {
+void check_shapes(const Coupling& cp, const model::Segment3& s, InputFaults& faults) {
   if (s.g.rows != s.nrowg) {
-    sink.error(origins.of("NROWG"), "NROWG = " + std::to_string(s.nrowg) + " but G has " +
-                                        std::to_string(s.g.rows) + " row(s)");
+    faults.push_back(fault("NROWG", 1, 1,
+                           "NROWG = " + std::to_string(s.nrowg) + " but G has " +
+                               std::to_string(s.g.rows) + " row(s)"));
   }
   if (s.g.cols != cp.spatial_total) {
-    sink.error(origins.of("G"),
-               "G has " + std::to_string(s.g.cols) + " column(s); the instances have " +
-                   std::to_string(cp.spatial_total) + " spatial coordinates (sum of NJ)");
+    faults.push_back(fault("G", 1, 1,
+                           "G has " + std::to_string(s.g.cols) + " column(s); the instances have " +
+                               std::to_string(cp.spatial_total) +
+                               " spatial coordinates (sum of NJ)"));
   }
   int nonfree_total = 0;
   for (const auto& inst : cp.instances) nonfree_total += inst.nonfree;
   if (s.nrowg < 0 || s.nrowg > nonfree_total) {
-    sink.error(origins.of("NROWG"), "NROWG = " + std::to_string(s.nrowg) +
-                                        " must be between 0 and the number of non-free "
-                                        "coordinates of the instances (" +
-                                        std::to_string(nonfree_total) + ")");
+    faults.push_back(fault("NROWG", 1, 1,
+                           "NROWG = " + std::to_string(s.nrowg) +
+                               " must be between 0 and the number of non-free "
+                               "coordinates of the instances (" +
+                               std::to_string(nonfree_total) + ")"));
   }
-  sink.throw_if_errors();
 }
 
-void read_iarang(Coupling& cp, const deck::Segment3& s, const deck::Origins& origins,
-                 diag::Sink& sink) {
+void read_iarang(Coupling& cp, const model::Segment3& s, InputFaults& faults) {
   const int n = cp.ordered_total;
   if (static_cast<int>(s.iarang.size()) != n) {
-    sink.error(origins.of("IARANG"), "IARANG has " + std::to_string(s.iarang.size()) +
-                                         " value(s); the instances have " + std::to_string(n) +
-                                         " ordered coordinates");
-    sink.throw_if_errors();
+    faults.push_back(fault("IARANG", 1, 1,
+                           "IARANG has " + std::to_string(s.iarang.size()) +
+                               " value(s); the instances have " + std::to_string(n) +
+                               " ordered coordinates"));
+    return;
   }
   cp.position_in_b.assign(static_cast<std::size_t>(n), -1);
   cp.a_of_b.assign(static_cast<std::size_t>(n), -1);
@@ -99,21 +101,20 @@ void read_iarang(Coupling& cp, const deck::Segment3& s, const deck::Origins& ori
     const int b = s.iarang[static_cast<std::size_t>(j)];
     const std::string what = "IARANG(" + std::to_string(j + 1) + ") = " + std::to_string(b);
     if (b < 1 || b > n) {
-      sink.error(origins.of("IARANG", j + 1), what + " is outside 1.." + std::to_string(n));
+      faults.push_back(fault("IARANG", j + 1, 1, what + " is outside 1.." + std::to_string(n)));
     } else if (cp.a_of_b[static_cast<std::size_t>(b - 1)] >= 0) {
-      sink.error(origins.of("IARANG", j + 1),
-                 what + " repeats IARANG(" +
-                     std::to_string(cp.a_of_b[static_cast<std::size_t>(b - 1)] + 1) +
-                     "): IARANG must be a permutation");
+      faults.push_back(fault("IARANG", j + 1, 1,
+                             what + " repeats IARANG(" +
+                                 std::to_string(cp.a_of_b[static_cast<std::size_t>(b - 1)] + 1) +
+                                 "): IARANG must be a permutation"));
     } else {
       cp.a_of_b[static_cast<std::size_t>(b - 1)] = j;
       cp.position_in_b[static_cast<std::size_t>(j)] = b - 1;
     }
   }
-  sink.throw_if_errors();
 }
 
-MatrixXd ordered_g(const Coupling& cp, const deck::Segment3& s) {
+MatrixXd ordered_g(const Coupling& cp, const model::Segment3& s) {
   const auto g = view(s.g);
   MatrixXd go(s.nrowg, cp.ordered_total);
   for (const auto& inst : cp.instances) {
@@ -124,8 +125,8 @@ MatrixXd ordered_g(const Coupling& cp, const deck::Segment3& s) {
 }
 
 // G must not touch a free coordinate: report the G element that does.
-void check_free_columns(const Coupling& cp, const deck::Segment3& s, const MatrixXd& go,
-                        const deck::Origins& origins, diag::Sink& sink) {
+void check_free_columns(const Coupling& cp, const model::Segment3& s, const MatrixXd& go,
+                        InputFaults& faults) {
   const auto g = view(s.g);
   for (std::size_t k = 0; k < cp.instances.size(); ++k) {
     const Instance& inst = cp.instances[k];
@@ -144,20 +145,19 @@ void check_free_columns(const Coupling& cp, const deck::Segment3& s, const Matri
             break;
           }
         }
-        sink.error(origins.of("G", r + 1, column + 1),
-                   "G(" + std::to_string(r + 1) + "," + std::to_string(column + 1) +
-                       ") involves free coordinate " + std::to_string(f - inst.nonfree + 1) +
-                       " of instance " + std::to_string(k + 1) + " (PRENAM " +
-                       f62(inst.data->name) +
-                       "): constraints may act only on constraint and rigid-body coordinates");
+        faults.push_back(
+            fault("G", r + 1, column + 1,
+                  "G(" + std::to_string(r + 1) + "," + std::to_string(column + 1) +
+                      ") involves free coordinate " + std::to_string(f - inst.nonfree + 1) +
+                      " of instance " + std::to_string(k + 1) + " (PRENAM " + f62(inst.data->name) +
+                      "): constraints may act only on constraint and rigid-body coordinates"));
         break;
       }
     }
   }
-  sink.throw_if_errors();
 }
 
-void eliminate(Coupling& cp, const MatrixXd& go, const deck::Origins& origins, diag::Sink& sink) {
+void eliminate(Coupling& cp, const MatrixXd& go, InputFaults& faults) {
   const int n = cp.ordered_total, nd = cp.nrowg;
   MatrixXd gb(nd, n);
   for (int a = 0; a < n; ++a) gb.col(cp.position_in_b[static_cast<std::size_t>(a)]) = go.col(a);
@@ -192,10 +192,10 @@ void eliminate(Coupling& cp, const MatrixXd& go, const deck::Origins& origins, d
         rank == 0 ? "; every column of it is zero"
                   : "; its column " + std::to_string(p + 1) + " (IARANG(" + std::to_string(a + 1) +
                         ") = " + std::to_string(p + 1) + ") depends on the others";
-    sink.error(origins.of("IARANG", a + 1),
-               "the dependent block G_d (the first NROWG = " + std::to_string(nd) +
-                   " columns after IARANG) is " + how + which);
-    sink.throw_if_errors();
+    faults.push_back(fault("IARANG", a + 1, 1,
+                           "the dependent block G_d (the first NROWG = " + std::to_string(nd) +
+                               " columns after IARANG) is " + how + which));
+    return;
   }
   cp.elimination = -lu.solve(gb.rightCols(n - nd));
 }
@@ -233,16 +233,18 @@ MatrixXd Coupling::full_map() const {
   return l;
 }
 
-Coupling couple(const std::vector<ComponentData>& file, const deck::Segment3& s,
-                const deck::Origins& origins, diag::Sink& sink) {
+Outcome<Coupling> couple(const std::vector<ComponentData>& file, const model::Segment3& s) {
   Coupling cp;
   cp.nrowg = s.nrowg;
-  find_instances(cp, file, s, origins, sink);
-  check_shapes(cp, s, origins, sink);
-  read_iarang(cp, s, origins, sink);
+  InputFaults faults;  // each check runs on what the ones before it passed
+  find_instances(cp, file, s, faults);
+  if (faults.empty()) check_shapes(cp, s, faults);
+  if (faults.empty()) read_iarang(cp, s, faults);
+  if (!faults.empty()) return Outcome<Coupling>(std::move(faults));
   const MatrixXd go = ordered_g(cp, s);
-  check_free_columns(cp, s, go, origins, sink);
-  eliminate(cp, go, origins, sink);
+  check_free_columns(cp, s, go, faults);
+  if (faults.empty()) eliminate(cp, go, faults);
+  if (!faults.empty()) return Outcome<Coupling>(std::move(faults));
   for (int b = cp.nrowg; b < cp.ordered_total; ++b) {
     const int a = cp.a_of_b[static_cast<std::size_t>(b)];
     for (const auto& inst : cp.instances) {

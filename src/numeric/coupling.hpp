@@ -4,16 +4,15 @@
 // PRENAM names the instances (looked up on the component file, names compared to 0.01);
 // G (NROWG x sum NJ) is taken to ordered coordinates, G_o = G * blockdiag(PHI_k); column j
 // of G_o goes to column IARANG(j) ("vector A" -> "vector B"); G_B = [G_d | G_i] and
-// q_d = -G_d^-1 G_i q_i. Every input fault is reported into the Sink with the card and
-// column of the element at fault, then InputError is thrown.
+// q_d = -G_d^-1 G_i q_i. Every input fault is returned naming the element at fault.
 #pragma once
 
 #include <vector>
 
-#include "deck/model.hpp"
-#include "diag/diagnostic.hpp"
+#include "model/steps.hpp"
 #include "numeric/component_data.hpp"
 #include "numeric/eigen_bridge.hpp"
+#include "numeric/status.hpp"
 
 namespace dynalist::numeric {
 
@@ -47,8 +46,7 @@ struct Coupling {
   MatrixXd full_map() const;
 };
 
-// Validates the step against the file and builds the elimination.
-Coupling couple(const std::vector<ComponentData>& file, const deck::Segment3& s,
-                const deck::Origins& origins, diag::Sink& sink);
+// Validates the step against the file and builds the elimination; or the step's faults.
+Outcome<Coupling> couple(const std::vector<ComponentData>& file, const model::Segment3& s);
 
 }  // namespace dynalist::numeric

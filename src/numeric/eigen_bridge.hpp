@@ -5,7 +5,7 @@
 
 #include <Eigen/Dense>
 
-#include "deck/matrix.hpp"
+#include "model/matrix.hpp"
 #include "numeric/component_data.hpp"
 
 namespace dynalist::numeric {
@@ -20,14 +20,15 @@ using EigenMatrix = Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>;
 
 // A read-only Eigen view of a Dense<T> (no copy).
 template <class T>
-Eigen::Map<const EigenMatrix<T>> view(const deck::Dense<T>& m) {
+Eigen::Map<const EigenMatrix<T>> view(const model::Dense<T>& m) {
   return Eigen::Map<const EigenMatrix<T>>(m.data.data(), m.rows, m.cols);
 }
 
 // A copy of an Eigen expression as a Dense<T>.
 template <class Derived>
-deck::Dense<typename Derived::Scalar> to_dense(const Eigen::MatrixBase<Derived>& m) {
-  deck::Dense<typename Derived::Scalar> out(static_cast<int>(m.rows()), static_cast<int>(m.cols()));
+model::Dense<typename Derived::Scalar> to_dense(const Eigen::MatrixBase<Derived>& m) {
+  model::Dense<typename Derived::Scalar> out(static_cast<int>(m.rows()),
+                                             static_cast<int>(m.cols()));
   Eigen::Map<EigenMatrix<typename Derived::Scalar>>(out.data.data(), m.rows(), m.cols()) = m;
   return out;
 }

@@ -38,27 +38,25 @@ void spatial_of(const Coupling& cp, const Assembled<S>& sys, const VectorXd& sca
   spatial_halves(cp, sys, EigenMatrix<S>(scale.asDiagonal() * w), upper, lower);
 }
 
-template <class S>
-[[noreturn]] void undetermined(const Coupling& cp, const VectorXd& moved, bool singular,
-                               const deck::Origins& origins, diag::Sink& sink) {
+InputFault undetermined(const Coupling& cp, const VectorXd& moved, bool singular) {
   const std::string where = system_coordinates(cp, moved);
-  sink.error(origins.of("NCOMP"),
-             singular ? "segment 3: the synthesized system is singular: " + where +
-                            " can move with no mass, no damping and no stiffness after the "
-                            "constraints, so that motion is undetermined"
-                      : "segment 3: the massless, undamped motion of " + where +
-                            " is not determined by its stiffness after the constraints "
-                            "(its roots at infinity are not simple)");
-  sink.throw_if_errors();
-  throw diag::InputError("undetermined coordinates");
+  return fault("NCOMP", 1, 1,
+               singular ? "segment 3: the synthesized system is singular: " + where +
+                              " can move with no mass, no damping and no stiffness after the "
+                              "constraints, so that motion is undetermined"
+                        : "segment 3: the massless, undamped motion of " + where +
+                              " is not determined by its stiffness after the constraints "
+                              "(its roots at infinity are not simple)");
 }
 
 }  // namespace
 
 template <class S>
-SystemEigensolution<S> solve_without_massless_velocities(
-    const Coupling& cp, const Assembled<S>& sys, EigenMatrix<S> a, EigenMatrix<S> b,
-    const VectorXd& scale, MasslessReport& report, const deck::Origins& origins, diag::Sink& sink) {
+SystemEigensolution<S> solve_without_massless_velocities(const Coupling& cp,
+                                                         const Assembled<S>& sys, EigenMatrix<S> a,
+                                                         EigenMatrix<S> b, const VectorXd& scale,
+                                                         MasslessReport& report,
+                                                         InputFaults& faults) {
   const Eigen::Index n = a.rows();
   const CommonNullSpace<S> null = common_null_space(a, b);
   const Eigen::Index d = null.right.cols();
@@ -67,9 +65,9 @@ SystemEigensolution<S> solve_without_massless_velocities(
   EigenMatrix<S> upper, lower;
   if (d != null.left.cols()) {  // no square pencil is left: singular whatever is taken out
     spatial_of(cp, sys, scale, null.right.cols() ? null.right : null.left, upper, lower);
-    undetermined<S>(cp,
-                    upper.cwiseAbs().rowwise().maxCoeff() + lower.cwiseAbs().rowwise().maxCoeff(),
-                    true, origins, sink);
+    faults.push_back(undetermined(
+        cp, upper.cwiseAbs().rowwise().maxCoeff() + lower.cwiseAbs().rowwise().maxCoeff(), true));
+    return {};
   }
   if (d > 0) {
     // Massless velocities are [0 ; n]: their upper (displacement) half is zero. A common
@@ -81,7 +79,8 @@ SystemEigensolution<S> solve_without_massless_velocities(
     }
     const auto svd = Eigen::JacobiSVD<EigenMatrix<S>>(upper, Eigen::ComputeThinU);
     if (svd.singularValues().size() > 0 && svd.singularValues()(0) > 1e-8) {
-      undetermined<S>(cp, svd.matrixU().col(0).cwiseAbs(), true, origins, sink);
+      faults.push_back(undetermined(cp, svd.matrixU().col(0).cwiseAbs(), true));
+      return {};
     }
     MatrixXd directions(lower.rows(), 2 * d);
     directions.leftCols(d) = lower.real();
@@ -99,8 +98,9 @@ SystemEigensolution<S> solve_without_massless_velocities(
     const EigenMatrix<S> fault =
         d > 0 ? EigenMatrix<S>(null.right_rest * structure.fault) : EigenMatrix<S>(structure.fault);
     spatial_of(cp, sys, scale, fault, upper, lower);
-    undetermined<S>(cp, upper.cwiseAbs().rowwise().maxCoeff(),
-                    structure.status == PencilStructure<S>::Status::singular, origins, sink);
+    faults.push_back(undetermined(cp, upper.cwiseAbs().rowwise().maxCoeff(),
+                                  structure.status == PencilStructure<S>::Status::singular));
+    return {};
   }
   typename std::conditional<std::is_same_v<S, double>, RealGeneralizedEigenSolver,
                             ComplexGeneralizedEigenSolver>::type solver;
@@ -109,14 +109,14 @@ SystemEigensolution<S> solve_without_massless_velocities(
   const auto simple = static_cast<int>(structure.infinite.cols());
   if (st != EigenStatus::ok || solver.infinite_count() != simple ||
       solver.indeterminate_count() > 0) {
-    sink.error(
-        origins.of("NCOMP"),
+    faults.push_back(fault(
+        "NCOMP", 1, 1,
         "segment 3: the eigensolution of the synthesized system (singular mass) " +
             (st != EigenStatus::ok
                  ? std::string("failed: ") + to_string(st)
                  : "is numerically ill-determined: " + std::to_string(solver.infinite_count()) +
-                       " roots at infinity where the structure has " + std::to_string(simple)));
-    sink.throw_if_errors();
+                       " roots at infinity where the structure has " + std::to_string(simple))));
+    return {};
   }
   SystemEigensolution<S> out = take_solution(solver);
   if (d > 0) out.vectors = null.right_rest * out.vectors;  // real: the packing is kept
@@ -158,9 +158,9 @@ bool may_have_massless_directions(const Coupling& cp, const std::vector<MatrixXd
 
 template SystemEigensolution<double> solve_without_massless_velocities(
     const Coupling&, const Assembled<double>&, MatrixXd, MatrixXd, const VectorXd&, MasslessReport&,
-    const deck::Origins&, diag::Sink&);
+    InputFaults&);
 template SystemEigensolution<cdouble> solve_without_massless_velocities(
     const Coupling&, const Assembled<cdouble>&, MatrixXcd, MatrixXcd, const VectorXd&,
-    MasslessReport&, const deck::Origins&, diag::Sink&);
+    MasslessReport&, InputFaults&);
 
 }  // namespace dynalist::numeric

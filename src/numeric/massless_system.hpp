@@ -5,10 +5,10 @@
 // rest is checked regular with simple infinite roots, and only then solved.
 #pragma once
 
-#include "deck/model.hpp"
-#include "diag/diagnostic.hpp"
+#include "model/steps.hpp"
 #include "numeric/assembly.hpp"
 #include "numeric/component_data.hpp"
+#include "numeric/status.hpp"
 #include "numeric/system_eigensolution.hpp"
 
 namespace dynalist::numeric {
@@ -16,11 +16,14 @@ namespace dynalist::numeric {
 // a, b: the assembled pencil after equilibrate() with `scale` (sys holds the bases it was
 // assembled from). The eigenvectors returned are in a's coordinates, as a direct solve's. A
 // combination of coordinates that is also undamped and unsprung, or a massless part whose
-// roots at infinity are not simple, is an input error naming the coordinates.
+// roots at infinity are not simple, is an input fault naming the coordinates (added to
+// `faults`; the solution returned is then empty).
 template <class S>
-SystemEigensolution<S> solve_without_massless_velocities(
-    const Coupling& cp, const Assembled<S>& sys, EigenMatrix<S> a, EigenMatrix<S> b,
-    const VectorXd& scale, MasslessReport& report, const deck::Origins& origins, diag::Sink& sink);
+SystemEigensolution<S> solve_without_massless_velocities(const Coupling& cp,
+                                                         const Assembled<S>& sys, EigenMatrix<S> a,
+                                                         EigenMatrix<S> b, const VectorXd& scale,
+                                                         MasslessReport& report,
+                                                         InputFaults& faults);
 
 // True when the directly coupled system's mass is singular (judged by its Schur complement on
 // the independent non-free coordinates) or some component has massless free coordinates:

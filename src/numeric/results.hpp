@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "deck/matrix.hpp"
+#include "model/matrix.hpp"
 #include "numeric/component_data.hpp"
 
 namespace dynalist::numeric {
@@ -30,7 +30,7 @@ struct SynthesisResult {
   std::vector<double> instance_names;  // PRENAM
   std::vector<int> instance_nj;
   // Intermediate output for IFOUT=1.
-  deck::Matrix a_real, b_real;         // filled when real_form
+  model::Matrix a_real, b_real;        // filled when real_form
   ComplexMatrix a_complex, b_complex;  // filled otherwise
   double g_dependent_condition = 0.0;  // 1-norm condition estimate of G_d
 };

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "numeric/assembly.hpp"
@@ -28,34 +29,34 @@ namespace dynalist::numeric {
 
 namespace {
 
-void check_square(const deck::Matrix& m, int nj, const char* name, const deck::Origins& origins,
-                  diag::Sink& sink) {
+void check_square(const model::Matrix& m, int nj, const char* name, InputFaults& faults) {
   if (m.rows != nj || m.cols != nj) {
-    sink.error(origins.of(name), std::string(name) + " is " + std::to_string(m.rows) + " x " +
-                                     std::to_string(m.cols) + ", NJ = " + std::to_string(nj) +
-                                     " needs " + std::to_string(nj) + " x " + std::to_string(nj));
+    faults.push_back(fault(name, 1, 1,
+                           std::string(name) + " is " + std::to_string(m.rows) + " x " +
+                               std::to_string(m.cols) + ", NJ = " + std::to_string(nj) + " needs " +
+                               std::to_string(nj) + " x " + std::to_string(nj)));
   }
 }
 
-void check_component(const deck::Component& c, const deck::Origins& origins, diag::Sink& sink) {
-  if (c.nj <= 0) sink.error(origins.of("NJ"), "NJ must be positive, is " + std::to_string(c.nj));
+void check_component(const model::Component& c, InputFaults& faults) {
+  if (c.nj <= 0)
+    faults.push_back(fault("NJ", 1, 1, "NJ must be positive, is " + std::to_string(c.nj)));
   if (c.ncon < 0 || c.nrigs < 0 || c.nfree < 0) {
-    sink.error(origins.of(c.ncon < 0    ? "NCON"
-                          : c.nrigs < 0 ? "NRIGS"
-                                        : "NFREE"),
-               "NCON, NRIGS and NFREE must not be negative");
+    faults.push_back(fault(c.ncon < 0    ? "NCON"
+                           : c.nrigs < 0 ? "NRIGS"
+                                         : "NFREE",
+                           1, 1, "NCON, NRIGS and NFREE must not be negative"));
   }
-  check_square(c.amass, c.nj, "AMASS", origins, sink);
-  check_square(c.damp, c.nj, "DAMP", origins, sink);
-  check_square(c.stiff, c.nj, "STIFF", origins, sink);
+  check_square(c.amass, c.nj, "AMASS", faults);
+  check_square(c.damp, c.nj, "DAMP", faults);
+  check_square(c.stiff, c.nj, "STIFF", faults);
   const int ordered = c.ncon + c.nrigs + c.nfree;
   if (c.phi.rows != c.nj || c.phi.cols != ordered) {
-    sink.error(origins.of("PHI"), "PHI is " + std::to_string(c.phi.rows) + " x " +
-                                      std::to_string(c.phi.cols) +
-                                      ", needs NJ x (NCON+NRIGS+NFREE) = " + std::to_string(c.nj) +
-                                      " x " + std::to_string(ordered));
+    faults.push_back(fault("PHI", 1, 1,
+                           "PHI is " + std::to_string(c.phi.rows) + " x " +
+                               std::to_string(c.phi.cols) + ", needs NJ x (NCON+NRIGS+NFREE) = " +
+                               std::to_string(c.nj) + " x " + std::to_string(ordered)));
   }
-  sink.throw_if_errors();
 }
 
 // Scales v so that its lower half's component of largest modulus is exactly 1.
@@ -73,7 +74,7 @@ void normalise_mode(Eigen::Ref<VectorXcd> v) {
 
 }  // namespace
 
-void store_input(ComponentData& out, const deck::Component& c) {
+void store_input(ComponentData& out, const model::Component& c) {
   out.name = c.comnam;
   out.nj = c.nj;
   out.ncon = c.ncon;
@@ -87,28 +88,28 @@ void store_input(ComponentData& out, const deck::Component& c) {
 
 namespace {
 
-MatrixXd free_columns(const deck::Component& c) {
+MatrixXd free_columns(const model::Component& c) {
   return view(c.phi).middleCols(c.ncon + c.nrigs, c.nfree);
 }
 
-MatrixXd free_part(const MatrixXd& phi_f, const deck::Matrix& x) {
+MatrixXd free_part(const MatrixXd& phi_f, const model::Matrix& x) {
   return phi_f.transpose() * view(x) * phi_f;
 }
 
-bool same(const MatrixXd& kept, const deck::Matrix& x) {
+bool same(const MatrixXd& kept, const model::Matrix& x) {
   const auto v = view(x);
   return kept.rows() == v.rows() && kept.cols() == v.cols() && kept == v;
 }
 
 }  // namespace
 
-void free_state_pencil(const deck::Component& c, MatrixXd& a, MatrixXd& b) {
+void free_state_pencil(const model::Component& c, MatrixXd& a, MatrixXd& b) {
   const MatrixXd phi_f = free_columns(c);
   build_state_form(free_part(phi_f, c.amass), free_part(phi_f, c.damp), free_part(phi_f, c.stiff),
                    a, b);
 }
 
-void free_state_pencil(const deck::Component& c, MatrixXd& a, MatrixXd& b, FreeStateCache& cache) {
+void free_state_pencil(const model::Component& c, MatrixXd& a, MatrixXd& b, FreeStateCache& cache) {
   if (!(same(cache.phi, c.phi) && same(cache.mass, c.amass) && same(cache.stiffness, c.stiff) &&
         cache.first_free == c.ncon + c.nrigs && cache.phi_f.cols() == c.nfree)) {
     cache.phi = view(c.phi);
@@ -199,42 +200,47 @@ MatrixXd orthonormal_columns(const MatrixXd& x) {
 // rank states), equilibrated; its structure checked (regular, infinite roots simple) before
 // QZ, so that no root is drawn from a singular pencil; its eigenvectors [y ; s] stored as
 // [y ; lambda y], and the infinite roots' eigenvectors as the component's static vectors.
-void massless_modes(const deck::Component& c, const MatrixXd& phi_f, const MatrixXd& cff,
+void massless_modes(const model::Component& c, const MatrixXd& phi_f, const MatrixXd& cff,
                     const MatrixXd& kff, const MassRank& mass, ComponentData& out,
-                    const deck::Origins& origins, diag::Sink& sink) {
+                    InputFaults& faults) {
   const Eigen::Index n = mass.order, r = mass.rank;
   MatrixXd a, b;
   reduced_state_form(cff, kff, mass, a, b);
   const VectorXd scale = equilibrate(a, b);
   const PencilStructure<double> structure = pencil_structure(a, b);
-  const auto at = origins.has("AMASS") ? origins.of("AMASS") : origins.of("COMNAM");
+  // At AMASS, or at COMNAM when the input has no AMASS (a model that gives no mass).
+  auto at = [](std::string message) {
+    InputFault f = fault("AMASS", 1, 1, std::move(message));
+    f.fallback = "COMNAM";
+    return f;
+  };
   const std::string name = "segment 1: component " + component_name(c.comnam);
   if (structure.status != PencilStructure<double>::Status::regular) {
     const MatrixXd y = scale.head(n).asDiagonal() * structure.fault.topRows(n);
     const std::string coords = moved_coordinates(phi_f, y);
     if (structure.status == PencilStructure<double>::Status::singular) {
-      sink.error(at, name + ": " + coords +
-                         " can move with no mass, no damping and no stiffness: that motion is "
-                         "undetermined (the pencil is singular); give it a spring, a damper or "
-                         "a mass");
+      faults.push_back(at(name + ": " + coords +
+                          " can move with no mass, no damping and no stiffness: that motion is "
+                          "undetermined (the pencil is singular); give it a spring, a damper or "
+                          "a mass"));
     } else {
-      sink.error(at, name + ": the massless, undamped motion of " + coords +
-                         " is not determined by its stiffness (its roots at infinity are not "
-                         "simple); give it a spring of its own or a damper");
+      faults.push_back(at(name + ": the massless, undamped motion of " + coords +
+                          " is not determined by its stiffness (its roots at infinity are not "
+                          "simple); give it a spring of its own or a damper"));
     }
-    sink.throw_if_errors();
+    return;
   }
   RealGeneralizedEigenSolver solver;
   const EigenStatus st = solve_pencil(solver, a, b, true);
   const auto k = static_cast<int>(structure.infinite.cols());
   if (st != EigenStatus::ok || solver.infinite_count() != k) {
-    sink.error(
-        at, name + ": the eigensolution of the free coordinates (singular free mass) " +
-                (st != EigenStatus::ok
-                     ? std::string("failed: ") + to_string(st)
-                     : "is numerically ill-determined: " + std::to_string(solver.infinite_count()) +
-                           " roots at infinity where the structure has " + std::to_string(k)));
-    sink.throw_if_errors();
+    faults.push_back(
+        at(name + ": the eigensolution of the free coordinates (singular free mass) " +
+           (st != EigenStatus::ok
+                ? std::string("failed: ") + to_string(st)
+                : "is numerically ill-determined: " + std::to_string(solver.infinite_count()) +
+                      " roots at infinity where the structure has " + std::to_string(k))));
+    return;
   }
   const MatrixXcd reduced = scale.asDiagonal() * solver.eigenvectors();
   MatrixXcd lifted(2 * n, reduced.cols());
@@ -262,9 +268,10 @@ void massless_modes(const deck::Component& c, const MatrixXd& phi_f, const Matri
 
 }  // namespace
 
-ComponentData compute_component_modes(const deck::Component& c, const deck::Origins& origins,
-                                      diag::Sink& sink) {
-  check_component(c, origins, sink);
+Outcome<ComponentData> compute_component_modes(const model::Component& c) {
+  InputFaults faults;
+  check_component(c, faults);
+  if (!faults.empty()) return Outcome<ComponentData>(std::move(faults));
   ComponentData out;
   store_input(out, c);
   out.eigenvectors = ComplexMatrix(2 * c.nfree, 0);
@@ -274,7 +281,8 @@ ComponentData compute_component_modes(const deck::Component& c, const deck::Orig
   const MassRank mass = mass_rank(free_part(phi_f, c.amass));
   if (mass.singular()) {
     massless_modes(c, phi_f, free_part(phi_f, c.damp), free_part(phi_f, c.stiff), mass, out,
-                   origins, sink);
+                   faults);
+    if (!faults.empty()) return Outcome<ComponentData>(std::move(faults));
     return out;
   }
   MatrixXd a, b;
@@ -284,13 +292,14 @@ ComponentData compute_component_modes(const deck::Component& c, const deck::Orig
   if (st != EigenStatus::ok || solver.indeterminate_count() > 0) {
     // 0/0 roots from a mass of full numerical rank: a mass so nearly singular that the 1974
     // form is numerically singular. No root of it can be trusted.
-    sink.error(origins.of("COMNAM"),
-               std::string("segment 1: the eigensolution of component ") +
-                   component_name(c.comnam) + " failed: " +
-                   (st != EigenStatus::ok ? to_string(st)
-                                          : "the pencil is numerically singular (0/0 roots): "
-                                            "its free mass is nearly singular"));
-    sink.throw_if_errors();
+    faults.push_back(
+        fault("COMNAM", 1, 1,
+              std::string("segment 1: the eigensolution of component ") + component_name(c.comnam) +
+                  " failed: " +
+                  (st != EigenStatus::ok ? to_string(st)
+                                         : "the pencil is numerically singular (0/0 roots): "
+                                           "its free mass is nearly singular")));
+    return Outcome<ComponentData>(std::move(faults));
   }
   std::vector<int> member;
   for (int j = 0; j < solver.size(); ++j) member.push_back(solver.pair_member(j));

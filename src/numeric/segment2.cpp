@@ -1,8 +1,9 @@
 // Segment 2: the mode edit. Component i of the file keeps MODES(1..NMODE2(i), i), in the
-// order listed. Every fault is reported (naming the NMODE2 or MODES element's card and
-// column) before InputError is thrown, so one run shows them all.
+// order listed. Every fault is returned (naming the NMODE2 or MODES element), so one run
+// shows them all.
 #include <cstdio>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "numeric/segments.hpp"
@@ -19,31 +20,34 @@ std::string component_label(const ComponentData& c, std::size_t i) {
 
 }  // namespace
 
-std::vector<ComponentData> edit_modes(const std::vector<ComponentData>& file,
-                                      const deck::Segment2& s, const deck::Origins& origins,
-                                      diag::Sink& sink) {
+Outcome<std::vector<ComponentData>> edit_modes(const std::vector<ComponentData>& file,
+                                               const model::Segment2& s) {
+  using Edited = Outcome<std::vector<ComponentData>>;
+  InputFaults faults;
   if (s.nmode2.size() != file.size()) {
-    sink.error(origins.of("NMODE2"), "NMODE2 has " + std::to_string(s.nmode2.size()) +
-                                         " value(s); the component data file has " +
-                                         std::to_string(file.size()) + " component(s)");
-    sink.throw_if_errors();
+    faults.push_back(fault("NMODE2", 1, 1,
+                           "NMODE2 has " + std::to_string(s.nmode2.size()) +
+                               " value(s); the component data file has " +
+                               std::to_string(file.size()) + " component(s)"));
+    return Edited(std::move(faults));
   }
   for (std::size_t i = 0; i < file.size(); ++i) {
     const int keep = s.nmode2[i], have = file[i].mode_count();
     const int col = static_cast<int>(i) + 1;
     if (keep < 0 || keep > have) {
-      sink.error(origins.of("NMODE2", col),
-                 "NMODE2(" + std::to_string(col) + ") = " + std::to_string(keep) + ": " +
-                     component_label(file[i], i) + " has " + std::to_string(have) + " mode(s)");
+      faults.push_back(fault("NMODE2", col, 1,
+                             "NMODE2(" + std::to_string(col) + ") = " + std::to_string(keep) +
+                                 ": " + component_label(file[i], i) + " has " +
+                                 std::to_string(have) + " mode(s)"));
       continue;
     }
     const std::vector<int> none;
     const std::vector<int>& modes = i < s.modes.size() ? s.modes[i] : none;
     if (static_cast<int>(modes.size()) < keep) {
-      sink.error(origins.of("NMODE2", col),
-                 "NMODE2(" + std::to_string(col) + ") = " + std::to_string(keep) + " but only " +
-                     std::to_string(modes.size()) + " MODES value(s) given for " +
-                     component_label(file[i], i));
+      faults.push_back(fault("NMODE2", col, 1,
+                             "NMODE2(" + std::to_string(col) + ") = " + std::to_string(keep) +
+                                 " but only " + std::to_string(modes.size()) +
+                                 " MODES value(s) given for " + component_label(file[i], i)));
       continue;
     }
     std::vector<bool> seen(static_cast<std::size_t>(have) + 1, false);
@@ -55,16 +59,17 @@ std::vector<ComponentData> edit_modes(const std::vector<ComponentData>& file,
                ") = " + std::to_string(m);
       };
       if (m < 1 || m > have) {
-        sink.error(origins.of("MODES", k + 1, col), what() + ": " + component_label(file[i], i) +
-                                                        " has modes 1 to " + std::to_string(have));
+        faults.push_back(fault("MODES", k + 1, col,
+                               what() + ": " + component_label(file[i], i) + " has modes 1 to " +
+                                   std::to_string(have)));
       } else if (seen[static_cast<std::size_t>(m)]) {
-        sink.error(origins.of("MODES", k + 1, col), what() + ": mode repeated");
+        faults.push_back(fault("MODES", k + 1, col, what() + ": mode repeated"));
       } else {
         seen[static_cast<std::size_t>(m)] = true;
       }
     }
   }
-  sink.throw_if_errors();
+  if (!faults.empty()) return Edited(std::move(faults));
 
   std::vector<ComponentData> edited;
   edited.reserve(file.size());

@@ -101,7 +101,7 @@ SystemEigensolution<S> solve_directly(Assembled<S>& sys) {
 // vectors, the pencil again for the residuals, and the roots' spatial eigenvectors.
 template <class S, class Solver>
 void solve_and_fill(const Coupling& cp, Assembled<S>& sys, const SynthesisOptions& options,
-                    const deck::Origins& origins, diag::Sink& sink, SynthesisResult& result) {
+                    InputFaults& faults, SynthesisResult& result) {
   const Eigen::Index n = sys.a.rows();
   const double norm_a = sys.a.norm(), norm_b = sys.b.norm();
   EigenMatrix<S> a_s, b_s;  // the unscaled pencil for the residuals (and for IFOUT=1)
@@ -112,10 +112,11 @@ void solve_and_fill(const Coupling& cp, Assembled<S>& sys, const SynthesisOption
   SystemEigensolution<S> solution;
   if (!massless_possible) solution = solve_directly<S, Solver>(sys);
   if (solution.indeterminate < 0) {
-    sink.error(origins.of("NCOMP"),
-               "segment 3: the eigensolution of the synthesized system failed: QZ iteration did "
-               "not converge");
-    sink.throw_if_errors();
+    faults.push_back(
+        fault("NCOMP", 1, 1,
+              "segment 3: the eigensolution of the synthesized system failed: QZ iteration did "
+              "not converge"));
+    return;
   }
   if (massless_possible || solution.indeterminate > 0) {
     // 0/0 roots: the pencil is singular after all; solved again without its null space.
@@ -124,7 +125,8 @@ void solve_and_fill(const Coupling& cp, Assembled<S>& sys, const SynthesisOption
       equilibrate(sys.a, sys.b);              // the same scaling
     }
     solution = solve_without_massless_velocities(cp, sys, std::move(sys.a), std::move(sys.b), scale,
-                                                 result.massless, origins, sink);
+                                                 result.massless, faults);
+    if (!faults.empty()) return;
   }
   sys.a = EigenMatrix<S>();
   sys.b = EigenMatrix<S>();
@@ -216,8 +218,8 @@ bool pairs_whole(const ComponentData& c) {
   return real_mode_basis(c).has_value();
 }
 
-SynthesisResult synthesize(Coupling cp, const deck::Origins& origins, diag::Sink& sink,
-                           const SynthesisOptions& options) {
+Outcome<SynthesisResult> synthesize(Coupling cp, const SynthesisOptions& options) {
+  InputFaults faults;
   SynthesisResult result;
   result.independent_nonfree = static_cast<int>(cp.independent_nonfree.size());
   result.g_dependent_condition = cp.g_dependent_condition;
@@ -249,7 +251,7 @@ SynthesisResult synthesize(Coupling cp, const deck::Origins& origins, diag::Sink
     real_psi = std::vector<MatrixXd>();
     cp.elimination = MatrixXd();
     result.system_size = static_cast<int>(sys.a.rows());
-    solve_and_fill<double, RealGeneralizedEigenSolver>(cp, sys, options, origins, sink, result);
+    solve_and_fill<double, RealGeneralizedEigenSolver>(cp, sys, options, faults, result);
   } else {
     std::vector<MatrixXcd> psi;
     for (const auto& inst : cp.instances) psi.push_back(mode_columns(*inst.data));
@@ -257,20 +259,21 @@ SynthesisResult synthesize(Coupling cp, const deck::Origins& origins, diag::Sink
     psi = std::vector<MatrixXcd>();
     cp.elimination = MatrixXd();
     result.system_size = static_cast<int>(sys.a.rows());
-    solve_and_fill<cdouble, ComplexGeneralizedEigenSolver>(cp, sys, options, origins, sink, result);
+    solve_and_fill<cdouble, ComplexGeneralizedEigenSolver>(cp, sys, options, faults, result);
   }
   return result;
 }
 
-SynthesisResult synthesize(const std::vector<ComponentData>& edited, const deck::Segment3& s,
-                           const deck::Origins& origins, diag::Sink& sink,
-                           const SynthesisOptions& options) {
-  return synthesize(couple(edited, s, origins, sink), origins, sink, options);
+Outcome<SynthesisResult> synthesize(const std::vector<ComponentData>& edited,
+                                    const model::Segment3& s, const SynthesisOptions& options) {
+  Outcome<Coupling> cp = couple(edited, s);
+  if (!cp.ok()) return Outcome<SynthesisResult>(cp.faults());
+  return synthesize(std::move(cp).value(), options);
 }
 
-SynthesisResult synthesize(const std::vector<ComponentData>& edited, const deck::Segment3& s,
-                           const deck::Origins& origins, diag::Sink& sink) {
-  return synthesize(edited, s, origins, sink, SynthesisOptions{});
+Outcome<SynthesisResult> synthesize(const std::vector<ComponentData>& edited,
+                                    const model::Segment3& s) {
+  return synthesize(edited, s, SynthesisOptions{});
 }
 
 }  // namespace dynalist::numeric

@@ -25,15 +25,13 @@ struct SynthesisOptions {
   bool keep_system_matrices = true;
 };
 
-SynthesisResult synthesize(const std::vector<ComponentData>& edited, const deck::Segment3& s,
-                           const deck::Origins& origins, diag::Sink& sink,
-                           const SynthesisOptions& options);
+Outcome<SynthesisResult> synthesize(const std::vector<ComponentData>& edited,
+                                    const model::Segment3& s, const SynthesisOptions& options);
 
 // The same on a coupling formed already (couple(), whose component data it points into must
 // outlive the call): run forms the coupling first and then releases the deck's G, which
 // segment 3 does not read again, before the pencil is assembled.
-SynthesisResult synthesize(Coupling cp, const deck::Origins& origins, diag::Sink& sink,
-                           const SynthesisOptions& options);
+Outcome<SynthesisResult> synthesize(Coupling cp, const SynthesisOptions& options);
 
 // True when every kept mode of every component is real or has its exact conjugate partner
 // kept too (the real form is possible).

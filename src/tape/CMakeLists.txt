@@ -1,1 +1,1 @@
-dynalist_module(tape dynalist_numeric dynalist_io Boost::headers)
+dynalist_module(tape dynalist_numeric dynalist_deck dynalist_io Boost::headers)

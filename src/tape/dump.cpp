@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "deck/matrix.hpp"
+
 namespace dynalist::tape {
 
 namespace {

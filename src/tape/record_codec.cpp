@@ -5,6 +5,7 @@
 
 #include <stdexcept>
 
+#include "deck/matrix.hpp"
 #include "tape/crc32.hpp"
 #include "tape/little_endian.hpp"
 

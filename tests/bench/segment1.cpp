@@ -17,10 +17,8 @@ using namespace dynalist;
 
 void BM_Segment1Truck(benchmark::State& state) {
   const deck::Component truck = numeric::testing::truck();
-  deck::Origins origins;
-  diag::Sink sink;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(numeric::compute_component_modes(truck, origins, sink));
+    benchmark::DoNotOptimize(numeric::compute_component_modes(truck).value());
   }
 }
 BENCHMARK(BM_Segment1Truck);
@@ -29,10 +27,8 @@ void BM_Segment1Random(benchmark::State& state) {
   std::mt19937 rng(3);
   const int nfree = static_cast<int>(state.range(0));
   const auto c = numeric::testing::random_component(rng, 1.0, 2, 0, nfree);
-  deck::Origins origins;
-  diag::Sink sink;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(numeric::compute_component_modes(c.component, origins, sink));
+    benchmark::DoNotOptimize(numeric::compute_component_modes(c.component).value());
   }
   state.SetLabel(std::to_string(2 * nfree) + " states");
 }

@@ -20,14 +20,12 @@ using namespace dynalist;
 using numeric::SynthesisOptions;
 
 void BM_SynthesizeTable9(benchmark::State& state) {
-  deck::Origins origins;
-  diag::Sink sink;
   const std::vector<numeric::ComponentData> file = {
-      numeric::compute_component_modes(numeric::testing::truck(), origins, sink),
-      numeric::compute_component_modes(numeric::testing::body(), origins, sink)};
-  const auto edited = numeric::edit_modes(file, numeric::testing::table9_edit(), origins, sink);
+      numeric::compute_component_modes(numeric::testing::truck()).value(),
+      numeric::compute_component_modes(numeric::testing::body()).value()};
+  const auto edited = numeric::edit_modes(file, numeric::testing::table9_edit()).value();
   const deck::Segment3 syn = numeric::testing::table7();
-  for (auto _ : state) benchmark::DoNotOptimize(numeric::synthesize(edited, syn, origins, sink));
+  for (auto _ : state) benchmark::DoNotOptimize(numeric::synthesize(edited, syn).value());
 }
 BENCHMARK(BM_SynthesizeTable9);
 
@@ -45,11 +43,9 @@ const Large& large() {
     const auto truck = numeric::testing::random_component(rng, 1.0, 2, 0, 118);
     Large out;
     out.syn = numeric::testing::random_constraints(rng, body, truck);
-    deck::Origins origins;
-    diag::Sink sink;
     std::vector<numeric::ComponentData> file = {
-        numeric::compute_component_modes(truck.component, origins, sink),
-        numeric::compute_component_modes(body.component, origins, sink)};
+        numeric::compute_component_modes(truck.component).value(),
+        numeric::compute_component_modes(body.component).value()};
     deck::Segment2 all;
     for (const auto& c : file) {
       all.nmode2.push_back(c.mode_count());
@@ -57,7 +53,7 @@ const Large& large() {
       std::iota(modes.begin(), modes.end(), 1);
       all.modes.push_back(modes);
     }
-    out.edited = numeric::edit_modes(file, all, origins, sink);
+    out.edited = numeric::edit_modes(file, all).value();
     return out;
   }();
   return l;
@@ -69,11 +65,9 @@ void BM_Synthesize520(benchmark::State& state) {
   options.form =
       state.range(0) ? SynthesisOptions::Form::real_only : SynthesisOptions::Form::complex_only;
   options.keep_system_matrices = false;  // as `dynalist run` for IFOUT=0
-  deck::Origins origins;
-  diag::Sink sink;
   int size = 0;
   for (auto _ : state) {
-    const auto r = numeric::synthesize(l.edited, l.syn, origins, sink, options);
+    const auto r = numeric::synthesize(l.edited, l.syn, options).value();
     size = r.system_size;
     benchmark::DoNotOptimize(r.roots.data());
   }
@@ -88,9 +82,7 @@ void BM_BareGgev520(benchmark::State& state) {
   SynthesisOptions options;
   options.form =
       state.range(0) ? SynthesisOptions::Form::real_only : SynthesisOptions::Form::complex_only;
-  deck::Origins origins;
-  diag::Sink sink;
-  const auto r = numeric::synthesize(l.edited, l.syn, origins, sink, options);
+  const auto r = numeric::synthesize(l.edited, l.syn, options).value();
   if (state.range(0)) {
     const Eigen::MatrixXd a = numeric::view(r.a_real), b = numeric::view(r.b_real);
     numeric::RealGeneralizedEigenSolver solver;
@@ -113,12 +105,10 @@ deck::Matrix truck_damping(double v) {
 }
 
 void BM_TvsSpeedSweep1000(benchmark::State& state) {
-  deck::Origins origins;
-  diag::Sink sink;
   const std::vector<numeric::ComponentData> file = {
-      numeric::compute_component_modes(numeric::testing::truck(), origins, sink),
-      numeric::compute_component_modes(numeric::testing::body(), origins, sink)};
-  const auto system = reference::couple_directly(file, numeric::testing::table7(), origins, sink);
+      numeric::compute_component_modes(numeric::testing::truck()).value(),
+      numeric::compute_component_modes(numeric::testing::body()).value()};
+  const auto system = reference::couple_directly(file, numeric::testing::table7());
   const deck::Matrix body_c = file[1].damping;
   for (auto _ : state) {
     for (int i = 0; i < 1000; ++i) {

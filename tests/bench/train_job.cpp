@@ -107,9 +107,9 @@ const Prepared& prepared(int cars, int keep) {
   std::vector<numeric::ComponentData> file;
   for (const auto& step : p.run.steps) {
     if (auto* s1 = std::get_if<deck::Segment1>(&step.body)) {
-      file.push_back(numeric::compute_component_modes(s1->component, step.origins, sink));
+      file.push_back(numeric::compute_component_modes(s1->component).value());
     } else if (auto* s2 = std::get_if<deck::Segment2>(&step.body)) {
-      p.edited = numeric::edit_modes(file, *s2, step.origins, sink);
+      p.edited = numeric::edit_modes(file, *s2).value();
     } else if (auto* s3 = std::get_if<deck::Segment3>(&step.body)) {
       p.syn = s3;
       p.syn_origins = &step.origins;
@@ -329,8 +329,7 @@ void BM_TrainSynthesis(benchmark::State& state) {
   numeric::SynthesisOptions options;  // as `dynalist run` calls it for IFOUT=0
   options.keep_system_matrices = false;
   for (auto _ : state) {
-    diag::Sink sink;
-    const auto r = numeric::synthesize(p.edited, *p.syn, *p.syn_origins, sink, options);
+    const auto r = numeric::synthesize(p.edited, *p.syn, options).value();
     real = r.real_form;
     benchmark::DoNotOptimize(r.roots.data());
   }
@@ -350,8 +349,7 @@ BENCHMARK(BM_TrainSynthesis)
 void BM_TrainBareGgev(benchmark::State& state) {
   const int cars = static_cast<int>(state.range(0));
   const Prepared& p = prepared(cars, 12);
-  diag::Sink sink;
-  const auto r = numeric::synthesize(p.edited, *p.syn, *p.syn_origins, sink);
+  const auto r = numeric::synthesize(p.edited, *p.syn).value();
   if (!r.real_form) {
     state.SkipWithError("the train's synthesis did not use the real form");
     return;

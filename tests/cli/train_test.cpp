@@ -159,11 +159,11 @@ InProcess run_in_process(const std::filesystem::path& deck) {
   for (const auto& step : run.steps) {
     if (auto* s1 = std::get_if<deck::Segment1>(&step.body)) {
       out.components.push_back(s1->component);
-      file.push_back(numeric::compute_component_modes(s1->component, step.origins, sink));
+      file.push_back(numeric::compute_component_modes(s1->component).value());
     } else if (auto* s2 = std::get_if<deck::Segment2>(&step.body)) {
-      edited = numeric::edit_modes(file, *s2, step.origins, sink);
+      edited = numeric::edit_modes(file, *s2).value();
     } else if (auto* s3 = std::get_if<deck::Segment3>(&step.body)) {
-      out.synthesis = numeric::synthesize(edited, *s3, step.origins, sink);
+      out.synthesis = numeric::synthesize(edited, *s3).value();
     }
   }
   return out;

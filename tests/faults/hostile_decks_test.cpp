@@ -76,9 +76,9 @@ std::vector<cdouble> direct_roots(const fs::path& deck) {
   std::vector<numeric::ComponentData> file;
   for (const auto& step : job.steps) {
     if (const auto* s1 = std::get_if<deck::Segment1>(&step.body))
-      file.push_back(numeric::compute_component_modes(s1->component, step.origins, sink));
+      file.push_back(numeric::compute_component_modes(s1->component).value());
     if (const auto* s3 = std::get_if<deck::Segment3>(&step.body))
-      return reference::direct_coupled_roots(file, *s3, step.origins, sink);
+      return reference::direct_coupled_roots(file, *s3);
   }
   return {};
 }

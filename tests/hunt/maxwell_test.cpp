@@ -28,12 +28,10 @@ Vehicle with_bushings() {
 }
 
 std::vector<cdouble> direct_roots(const Vehicle& v, double speed) {
-  deck::Origins origins;
-  diag::Sink sink;
   const std::vector<numeric::ComponentData> file = {
-      numeric::compute_component_modes(build_truck(v, speed), origins, sink),
-      numeric::compute_component_modes(build_body(v), origins, sink)};
-  return reference::direct_coupled_roots(file, build_synthesis(v), origins, sink);
+      numeric::compute_component_modes(build_truck(v, speed)).value(),
+      numeric::compute_component_modes(build_body(v)).value()};
+  return reference::direct_coupled_roots(file, build_synthesis(v));
 }
 
 double worst_match(const std::vector<cdouble>& a, const std::vector<cdouble>& b) {

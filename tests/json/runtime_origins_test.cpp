@@ -25,8 +25,10 @@ TEST(RuntimeOrigins, SegmentTwoNamesTheJsonPathOfABadMode) {
   c.eigenvectors = numeric::ComplexMatrix(4, 4);
   c.original_mode_numbers = {1, 2, 3, 4};
 
-  EXPECT_THROW(numeric::edit_modes({c}, std::get<deck::Segment2>(step.body), step.origins, sink),
-               diag::InputError);
+  EXPECT_THROW(
+      deck::report_faults(numeric::edit_modes({c}, std::get<deck::Segment2>(step.body)).faults(),
+                          step.origins, sink),
+      diag::InputError);
   bool named = false;
   for (const auto& d : sink.all()) {
     if (d.severity == diag::Severity::error && d.where.json_path == "/steps/0/modes/0/3") {

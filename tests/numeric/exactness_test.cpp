@@ -50,15 +50,12 @@ std::vector<cdouble> lambdas(const SynthesisResult& r) {
 
 void expect_exact(const std::vector<ComponentData>& file, const deck::Segment3& syn,
                   SynthesisOptions::Form form) {
-  deck::Origins origins;
-  diag::Sink sink;
-  const auto edited = edit_modes(file, keep_all(file), origins, sink);
+  const auto edited = edit_modes(file, keep_all(file)).value();
   SynthesisOptions options;
   options.form = form;
-  const SynthesisResult r = synthesize(edited, syn, origins, sink, options);
+  const SynthesisResult r = synthesize(edited, syn, options).value();
   int dropped = -1;
-  const std::vector<cdouble> direct =
-      reference::direct_coupled_roots(file, syn, origins, sink, &dropped);
+  const std::vector<cdouble> direct = reference::direct_coupled_roots(file, syn, &dropped);
   EXPECT_EQ(dropped, 0);
   ASSERT_EQ(r.roots.size(), direct.size());
   EXPECT_LT(worst_match(lambdas(r), direct), 1e-9);
@@ -67,10 +64,8 @@ void expect_exact(const std::vector<ComponentData>& file, const deck::Segment3& 
 }
 
 TEST(Exactness, TvsCarWithAllTwelveTruckModes) {
-  deck::Origins origins;
-  diag::Sink sink;
-  const std::vector<ComponentData> file = {compute_component_modes(testing::truck(), origins, sink),
-                                           compute_component_modes(testing::body(), origins, sink)};
+  const std::vector<ComponentData> file = {compute_component_modes(testing::truck()).value(),
+                                           compute_component_modes(testing::body()).value()};
   expect_exact(file, testing::table7(), SynthesisOptions::Form::real_only);
   expect_exact(file, testing::table7(), SynthesisOptions::Form::complex_only);
 }
@@ -82,11 +77,8 @@ TEST(Exactness, RandomDampedNonSymmetricComponents) {
     const auto body = testing::random_component(rng, 7.0, 0, 3, 2);
     const auto truck = testing::random_component(rng, 3.25, 2, 0, 4);
     const deck::Segment3 syn = testing::random_constraints(rng, body, truck);
-    deck::Origins origins;
-    diag::Sink sink;
-    const std::vector<ComponentData> file = {
-        compute_component_modes(truck.component, origins, sink),
-        compute_component_modes(body.component, origins, sink)};
+    const std::vector<ComponentData> file = {compute_component_modes(truck.component).value(),
+                                             compute_component_modes(body.component).value()};
     expect_exact(file, syn, SynthesisOptions::Form::automatic);
     expect_exact(file, syn, SynthesisOptions::Form::complex_only);
   }
@@ -95,13 +87,11 @@ TEST(Exactness, RandomDampedNonSymmetricComponents) {
 TEST(Exactness, TruncationChangesTheRootsButKeepsThemAccurate) {
   // Six of twelve truck modes: not the direct roots any more (that is the point of
   // Table 9), yet every root solves its own synthesized problem.
-  deck::Origins origins;
-  diag::Sink sink;
-  const std::vector<ComponentData> file = {compute_component_modes(testing::truck(), origins, sink),
-                                           compute_component_modes(testing::body(), origins, sink)};
-  const auto edited = edit_modes(file, testing::table9_edit(), origins, sink);
-  const SynthesisResult r = synthesize(edited, testing::table7(), origins, sink);
-  const auto direct = reference::direct_coupled_roots(file, testing::table7(), origins, sink);
+  const std::vector<ComponentData> file = {compute_component_modes(testing::truck()).value(),
+                                           compute_component_modes(testing::body()).value()};
+  const auto edited = edit_modes(file, testing::table9_edit()).value();
+  const SynthesisResult r = synthesize(edited, testing::table7()).value();
+  const auto direct = reference::direct_coupled_roots(file, testing::table7());
   EXPECT_EQ(direct.size(), 28u);
   EXPECT_EQ(r.roots.size(), 16u);
   EXPECT_GT(worst_match(lambdas(r), direct), 1e-6);

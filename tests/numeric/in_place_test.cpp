@@ -164,10 +164,8 @@ const Large& large() {
     const auto truck = testing::random_component(rng, 1.0, 2, 0, 64);
     Large out;
     out.syn = testing::random_constraints(rng, body, truck);
-    deck::Origins origins;
-    diag::Sink sink;
-    std::vector<ComponentData> file = {compute_component_modes(truck.component, origins, sink),
-                                       compute_component_modes(body.component, origins, sink)};
+    std::vector<ComponentData> file = {compute_component_modes(truck.component).value(),
+                                       compute_component_modes(body.component).value()};
     deck::Segment2 all;
     for (const auto& c : file) {
       all.nmode2.push_back(c.mode_count());
@@ -175,16 +173,14 @@ const Large& large() {
       std::iota(modes.begin(), modes.end(), 1);
       all.modes.push_back(modes);
     }
-    out.edited = edit_modes(file, all, origins, sink);
+    out.edited = edit_modes(file, all).value();
     return out;
   }();
   return l;
 }
 
 SynthesisResult synthesize_large(SynthesisOptions options) {
-  deck::Origins origins;
-  diag::Sink sink;
-  return synthesize(large().edited, large().syn, origins, sink, options);
+  return synthesize(large().edited, large().syn, options).value();
 }
 
 TEST(LargeSynthesis, BlockedResidualsAreThoseOfEachRoot) {
@@ -259,9 +255,7 @@ TEST(LargeSynthesis, WithoutTheSystemMatricesTheRootsAreTheSame) {
 // and the spatial halves formed with it are PHI_k times Z_k's halves times v, taken here
 // without local_basis.
 TEST(LargeSynthesis, BasesFromTheirPartsGiveTheFirstAssemblyAndTheSpatialHalves) {
-  deck::Origins origins;
-  diag::Sink sink;
-  Coupling cp = couple(large().edited, large().syn, origins, sink);
+  Coupling cp = couple(large().edited, large().syn).value();
   std::vector<MatrixXd> psi;
   for (const auto& inst : cp.instances) psi.push_back(*real_mode_basis(*inst.data));
   const Assembled<double> sys = assemble(cp, psi);
@@ -325,11 +319,8 @@ TEST(LargeSynthesis, BasesFromTheirPartsGiveTheFirstAssemblyAndTheSpatialHalves)
 // What run calls (the coupling formed first, so that the deck's G can go) gives the bits of
 // the one-call synthesize().
 TEST(LargeSynthesis, OnAFormedCouplingTheSameRoots) {
-  deck::Origins origins;
-  diag::Sink sink;
   const SynthesisResult whole = synthesize_large({});
-  const SynthesisResult r =
-      synthesize(couple(large().edited, large().syn, origins, sink), origins, sink, {});
+  const SynthesisResult r = synthesize(couple(large().edited, large().syn).value(), {}).value();
   ASSERT_EQ(r.roots.size(), whole.roots.size());
   EXPECT_TRUE(r.a_real == whole.a_real);
   for (std::size_t k = 0; k < r.roots.size(); ++k) {

@@ -99,17 +99,15 @@ void expect_exact_synthesis(const Case& k, unsigned seed) {
     make_massless(body.component, body.interface[static_cast<std::size_t>(j)], false);
   const deck::Segment3 syn = testing::random_constraints(rng, body, truck);
 
-  deck::Origins origins;
-  diag::Sink sink;
-  const std::vector<ComponentData> file = {compute_component_modes(body.component, origins, sink),
-                                           compute_component_modes(truck.component, origins, sink)};
+  const std::vector<ComponentData> file = {compute_component_modes(body.component).value(),
+                                           compute_component_modes(truck.component).value()};
   int infinite = 0;
-  const auto direct = reference::direct_coupled_roots(file, syn, origins, sink, &infinite);
-  const auto edited = edit_modes(file, keep_modes(file), origins, sink);
+  const auto direct = reference::direct_coupled_roots(file, syn, &infinite);
+  const auto edited = edit_modes(file, keep_modes(file)).value();
   for (auto form : {SynthesisOptions::Form::automatic, SynthesisOptions::Form::complex_only}) {
     SynthesisOptions options;
     options.form = form;
-    const SynthesisResult r = synthesize(edited, syn, origins, sink, options);
+    const SynthesisResult r = synthesize(edited, syn, options).value();
     ASSERT_EQ(r.roots.size(), direct.size());
     EXPECT_EQ(r.system_size - static_cast<int>(r.roots.size()), r.dropped_infinite);
     EXPECT_LT(worst_match(lambdas(r), direct), 1e-7);
@@ -144,9 +142,7 @@ TEST(Massless, SegmentOneFindsEveryFiniteRootOfTheFreeCoordinates) {
     auto truck = testing::random_component(rng, 3.25, 2, 0, 5);
     make_massless(truck.component, free_coordinate(truck, 0), false);
     if (seed % 2) make_massless(truck.component, free_coordinate(truck, 1), seed % 4 == 1);
-    deck::Origins origins;
-    diag::Sink sink;
-    const ComponentData d = compute_component_modes(truck.component, origins, sink);
+    const ComponentData d = compute_component_modes(truck.component).value();
     // The free coordinates alone, fixed interface: PHI_f^T (M, C, K) PHI_f.
     const MatrixXd phi_f = view(truck.component.phi).rightCols(5);
     auto free = [&](const deck::Matrix& x) {
@@ -202,10 +198,7 @@ std::vector<ComponentData> node_on_ground(double node_mass) {
   node.stiff(0, 0) = 300.0;
   node.phi = deck::Matrix(1, 1);
   node.phi(0, 0) = 1.0;
-  deck::Origins origins;
-  diag::Sink sink;
-  return {compute_component_modes(mass, origins, sink),
-          compute_component_modes(node, origins, sink)};
+  return {compute_component_modes(mass).value(), compute_component_modes(node).value()};
 }
 
 deck::Segment3 node_synthesis() {
@@ -221,10 +214,8 @@ deck::Segment3 node_synthesis() {
 
 TEST(Massless, MassOnAMasslessNodeHasTheTrueRootsAndNoFakeInstability) {
   const auto file = node_on_ground(0.0);
-  deck::Origins origins;
-  diag::Sink sink;
-  const SynthesisResult r = synthesize(edit_modes(file, keep_modes(file), origins, sink),
-                                       node_synthesis(), origins, sink);
+  const SynthesisResult r =
+      synthesize(edit_modes(file, keep_modes(file)).value(), node_synthesis()).value();
   ASSERT_EQ(r.roots.size(), 3u);
   EXPECT_NEAR(r.roots[0].lambda.real(), -51.17774394, 1e-7);
   EXPECT_NEAR(r.roots[1].lambda.real(), -0.61112803, 1e-7);
@@ -239,12 +230,9 @@ TEST(Massless, MassOnAMasslessNodeHasTheTrueRootsAndNoFakeInstability) {
 }
 
 TEST(Massless, ASmallNodeMassApproachesTheMasslessRoots) {
-  deck::Origins origins;
-  diag::Sink sink;
   auto roots = [&](double m) {
     const auto file = node_on_ground(m);
-    const auto r = synthesize(edit_modes(file, keep_modes(file), origins, sink), node_synthesis(),
-                              origins, sink);
+    const auto r = synthesize(edit_modes(file, keep_modes(file)).value(), node_synthesis()).value();
     std::vector<cdouble> out = lambdas(r);
     std::sort(out.begin(), out.end(),
               [](cdouble a, cdouble b) { return std::abs(a) < std::abs(b); });
@@ -270,11 +258,9 @@ TEST(Massless, FewerModesApproachTheFullSystemAsModesAreAdded) {
   make_massless(truck.component, free_coordinate(truck, 0), false);
   make_massless(truck.component, truck.interface[0], false);
   const deck::Segment3 syn = testing::random_constraints(rng, body, truck);
-  deck::Origins origins;
-  diag::Sink sink;
-  const std::vector<ComponentData> file = {compute_component_modes(body.component, origins, sink),
-                                           compute_component_modes(truck.component, origins, sink)};
-  const auto direct = reference::direct_coupled_roots(file, syn, origins, sink);
+  const std::vector<ComponentData> file = {compute_component_modes(body.component).value(),
+                                           compute_component_modes(truck.component).value()};
+  const auto direct = reference::direct_coupled_roots(file, syn);
   // The lowest direct roots (by modulus) against the synthesis with the truck's highest modes
   // dropped: the error shrinks as modes are added, and vanishes with all of them.
   std::vector<cdouble> low = direct;
@@ -284,8 +270,8 @@ TEST(Massless, FewerModesApproachTheFullSystemAsModesAreAdded) {
   for (int drop : {6, 4, 2, 0}) {
     SynthesisOptions options;
     options.form = SynthesisOptions::Form::complex_only;
-    const auto r = synthesize(edit_modes(file, keep_modes(file, drop), origins, sink), syn, origins,
-                              sink, options);
+    const auto r =
+        synthesize(edit_modes(file, keep_modes(file, drop)).value(), syn, options).value();
     const double gap = worst_match(low, lambdas(r));
     EXPECT_LE(gap, previous * 1.01) << drop;
     previous = gap;
@@ -302,7 +288,9 @@ TEST(Massless, ACombinationWithNothingOnItIsAnInputErrorNamingTheCoordinates) {
     truck.component.stiff(i, j) = truck.component.stiff(j, i) = 0.0;
   deck::Origins origins;
   diag::Sink sink;
-  EXPECT_THROW(compute_component_modes(truck.component, origins, sink), diag::InputError);
+  EXPECT_THROW(
+      deck::report_faults(compute_component_modes(truck.component).faults(), origins, sink),
+      diag::InputError);
   ASSERT_EQ(sink.error_count(), 1u);
   const std::string& message = sink.all().back().message;
   EXPECT_NE(message.find("can move with no mass, no damping and no stiffness"), std::string::npos)

@@ -22,10 +22,8 @@ FreePencil free_pencil(const deck::Component& c) {
 }
 
 TEST(Segment1, TruckModesSolveTheirPencil) {
-  deck::Origins origins;
-  diag::Sink sink;
   const deck::Component truck = testing::truck();
-  const ComponentData d = compute_component_modes(truck, origins, sink);
+  const ComponentData d = compute_component_modes(truck).value();
   const FreePencil p = free_pencil(truck);
   ASSERT_EQ(d.mode_count(), 12);
   ASSERT_EQ(d.eigenvectors.rows, 12);
@@ -44,9 +42,7 @@ TEST(Segment1, TruckModesSolveTheirPencil) {
 }
 
 TEST(Segment1, OrderAscendingModulusPairsExactConjugatesNegativeFirst) {
-  deck::Origins origins;
-  diag::Sink sink;
-  const ComponentData d = compute_component_modes(testing::truck(), origins, sink);
+  const ComponentData d = compute_component_modes(testing::truck()).value();
   for (std::size_t j = 0; j + 1 < d.eigenvalues.size(); ++j) {
     EXPECT_LE(std::abs(d.eigenvalues[j]), std::abs(d.eigenvalues[j + 1]) * (1 + 1e-10));
   }
@@ -79,12 +75,10 @@ deck::Component three_masses(double damper_on_massless) {
 }
 
 TEST(Segment1, SingularFreeMassDropsAndCountsInfiniteRoots) {
-  deck::Origins origins;
-  diag::Sink sink;
-  const ComponentData undamped = compute_component_modes(three_masses(0.0), origins, sink);
+  const ComponentData undamped = compute_component_modes(three_masses(0.0)).value();
   EXPECT_EQ(undamped.dropped_infinite, 2);
   EXPECT_EQ(undamped.mode_count(), 4);
-  const ComponentData damped = compute_component_modes(three_masses(0.7), origins, sink);
+  const ComponentData damped = compute_component_modes(three_masses(0.7)).value();
   EXPECT_EQ(damped.dropped_infinite, 1);  // the massless damper gives one first-order root
   EXPECT_EQ(damped.mode_count(), 5);
   EXPECT_EQ(damped.eigenvectors.cols, 5);
@@ -92,9 +86,7 @@ TEST(Segment1, SingularFreeMassDropsAndCountsInfiniteRoots) {
 }
 
 TEST(Segment1, NoFreeCoordinatesNoModes) {
-  deck::Origins origins;
-  diag::Sink sink;
-  const ComponentData d = compute_component_modes(testing::body(), origins, sink);
+  const ComponentData d = compute_component_modes(testing::body()).value();
   EXPECT_EQ(d.mode_count(), 0);
   EXPECT_EQ(d.eigenvectors.cols, 0);
   EXPECT_EQ(d.nrigs, 2);
@@ -106,7 +98,8 @@ TEST(Segment1, WrongPhiShapeIsAnInputErrorAtPhi) {
   diag::Sink sink;
   deck::Component c = testing::truck();
   c.phi = deck::Matrix(8, 7);
-  EXPECT_THROW(compute_component_modes(c, origins, sink), diag::InputError);
+  EXPECT_THROW(deck::report_faults(compute_component_modes(c).faults(), origins, sink),
+               diag::InputError);
   ASSERT_EQ(sink.error_count(), 1u);
   EXPECT_EQ(sink.all()[0].where.card, 41);
   EXPECT_EQ(sink.all()[0].where.column, 7);

@@ -15,16 +15,12 @@ namespace {
 using testing::e_format;
 
 std::vector<ComponentData> tvs_file() {
-  deck::Origins origins;
-  diag::Sink sink;
-  return {compute_component_modes(testing::truck(), origins, sink),
-          compute_component_modes(testing::body(), origins, sink)};
+  return {compute_component_modes(testing::truck()).value(),
+          compute_component_modes(testing::body()).value()};
 }
 
 std::vector<ComponentData> table9_edited() {
-  deck::Origins origins;
-  diag::Sink sink;
-  return edit_modes(tvs_file(), testing::table9_edit(), origins, sink);
+  return edit_modes(tvs_file(), testing::table9_edit()).value();
 }
 
 diag::SourceRef at(int card, int column) {
@@ -54,8 +50,7 @@ std::vector<std::string> printed(const SynthesisResult& r) {
 }
 
 TEST(Segment3, FillsTheResult) {
-  diag::Sink sink;
-  const SynthesisResult r = synthesize(table9_edited(), testing::table7(), syn_origins(), sink);
+  const SynthesisResult r = synthesize(table9_edited(), testing::table7()).value();
   EXPECT_EQ(r.instance_names, (std::vector<double>{1.0, 2.0, 1.0}));
   EXPECT_EQ(r.instance_nj, (std::vector<int>{8, 2, 8}));
   EXPECT_EQ(r.a_real.rows, 16);
@@ -74,8 +69,7 @@ TEST(Segment3, ModeNormalisationDoesNotMatter) {
   // Scale every kept truck mode by a random complex factor (the conjugate for its
   // partner, so that the real form still applies; then arbitrary factors, complex form).
   const auto edited = table9_edited();
-  diag::Sink sink;
-  const SynthesisResult reference = synthesize(edited, testing::table7(), syn_origins(), sink);
+  const SynthesisResult reference = synthesize(edited, testing::table7()).value();
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(-3.0, 3.0);
   for (bool keep_pairs : {true, false}) {
@@ -86,7 +80,7 @@ TEST(Segment3, ModeNormalisationDoesNotMatter) {
       const cdouble g = keep_pairs ? std::conj(f) : cdouble(u(rng), u(rng));
       for (int i = 0; i < v.rows; ++i) v(i, j) *= f, v(i, j + 1) *= g;
     }
-    const SynthesisResult r = synthesize(scaled, testing::table7(), syn_origins(), sink);
+    const SynthesisResult r = synthesize(scaled, testing::table7()).value();
     EXPECT_EQ(r.real_form, keep_pairs);
     EXPECT_EQ(printed(r), printed(reference));
     for (std::size_t k = 0; k < r.roots.size(); ++k) {
@@ -98,12 +92,9 @@ TEST(Segment3, ModeNormalisationDoesNotMatter) {
 }
 
 TEST(Segment3, ASplitPairStaysComplex) {
-  deck::Origins none;
-  diag::Sink sink;
-  const auto edited =
-      edit_modes(tvs_file(), deck::Segment2{{5, 0}, {{1, 2, 3, 4, 5}, {}}}, none, sink);
+  const auto edited = edit_modes(tvs_file(), deck::Segment2{{5, 0}, {{1, 2, 3, 4, 5}, {}}}).value();
   EXPECT_FALSE(pairs_whole(edited[0]));
-  const SynthesisResult r = synthesize(edited, testing::table7(), syn_origins(), sink);
+  const SynthesisResult r = synthesize(edited, testing::table7()).value();
   EXPECT_FALSE(r.real_form);
   EXPECT_EQ(r.system_size, 2 * 2 + 5 + 5);
   EXPECT_EQ(r.roots.size(), 14u);
@@ -111,12 +102,10 @@ TEST(Segment3, ASplitPairStaysComplex) {
   for (const auto& root : r.roots) EXPECT_LT(root.residual, 1e-12);
   SynthesisOptions real;
   real.form = SynthesisOptions::Form::real_only;
-  EXPECT_THROW(synthesize(edited, testing::table7(), syn_origins(), sink, real),
-               std::invalid_argument);
+  EXPECT_THROW(synthesize(edited, testing::table7(), real).value(), std::invalid_argument);
 }
 
 TEST(Segment3, AFreeRigidBodyHasZeroRootsWithFiniteNormalisedVectors) {
-  diag::Sink sink;
   const std::vector<ComponentData> file = {tvs_file()[1]};
   deck::Segment3 s;
   s.ncomp = 1;
@@ -124,7 +113,7 @@ TEST(Segment3, AFreeRigidBodyHasZeroRootsWithFiniteNormalisedVectors) {
   s.nrowg = 0;
   s.g = deck::Matrix(0, 2);
   s.iarang = {1, 2};
-  const SynthesisResult r = synthesize(file, s, syn_origins(), sink);
+  const SynthesisResult r = synthesize(file, s).value();
   EXPECT_EQ(r.system_size, 4);
   ASSERT_EQ(r.roots.size(), 4u);
   for (const auto& root : r.roots) {
@@ -135,16 +124,16 @@ TEST(Segment3, AFreeRigidBodyHasZeroRootsWithFiniteNormalisedVectors) {
 }
 
 TEST(Segment3, PrenamNamesAreComparedToTwoDecimals) {
-  diag::Sink sink;
   deck::Segment3 s = testing::table7();
   s.prenam = {1.004, 1.996, 0.999};
-  EXPECT_EQ(synthesize(table9_edited(), s, syn_origins(), sink).roots.size(), 16u);
+  EXPECT_EQ(synthesize(table9_edited(), s).value().roots.size(), 16u);
 }
 
 // Runs a faulty step, expects InputError and returns the (only) error.
 diag::Diagnostic the_error(const deck::Segment3& s) {
   diag::Sink sink;
-  EXPECT_THROW(synthesize(table9_edited(), s, syn_origins(), sink), diag::InputError);
+  EXPECT_THROW(deck::report_faults(synthesize(table9_edited(), s).faults(), syn_origins(), sink),
+               diag::InputError);
   EXPECT_EQ(sink.error_count(), 1u);
   return sink.all().empty() ? diag::Diagnostic{} : sink.all()[0];
 }
@@ -187,6 +176,22 @@ TEST(Segment3Errors, IarangRepeated) {
   const auto e = the_error(s);
   EXPECT_EQ(e.where.column, 24);
   EXPECT_NE(e.message.find("permutation"), std::string::npos);
+}
+
+// The fault as numeric returns it, before any card is named: its variable and subscripts, and
+// no value to read.
+TEST(Segment3Errors, AFaultIsAValueNamingVariableAndSubscripts) {
+  deck::Segment3 s = testing::table7();
+  s.g(2, 12) = 0.5;
+  const Outcome<SynthesisResult> r = synthesize(table9_edited(), s);
+  EXPECT_EQ(r.info(), Status::input_error);
+  ASSERT_EQ(r.faults().size(), 1u);
+  EXPECT_EQ(r.faults()[0].variable, "G");
+  EXPECT_EQ(r.faults()[0].i, 3);
+  EXPECT_EQ(r.faults()[0].j, 13);
+  EXPECT_EQ(r.faults()[0].message.rfind("G(3,13) involves free coordinate ", 0), 0u);
+  EXPECT_THROW((void)r.value(), std::logic_error);
+  EXPECT_EQ(synthesize(table9_edited(), testing::table7()).info(), Status::ok);
 }
 
 TEST(Segment3Errors, GMustNotTouchAFreeCoordinate) {

@@ -20,11 +20,9 @@ struct Table9 {
 
 Table9 run_segments_1_and_2() {
   Table9 t;
-  deck::Origins origins;
-  diag::Sink sink;
-  t.file.push_back(compute_component_modes(testing::truck(), origins, sink));
-  t.file.push_back(compute_component_modes(testing::body(), origins, sink));
-  t.edited = edit_modes(t.file, testing::table9_edit(), origins, sink);
+  t.file.push_back(compute_component_modes(testing::truck()).value());
+  t.file.push_back(compute_component_modes(testing::body()).value());
+  t.edited = edit_modes(t.file, testing::table9_edit()).value();
   return t;
 }
 
@@ -60,9 +58,7 @@ TEST(Table9, SegmentOneGivesTheTruckTwelveModesAndTheBodyNone) {
 
 TEST(Table9, EveryPrintedEigenvalueDigit) {
   const Table9 t = run_segments_1_and_2();
-  deck::Origins origins;
-  diag::Sink sink;
-  const SynthesisResult r = synthesize(t.edited, t.syn, origins, sink);
+  const SynthesisResult r = synthesize(t.edited, t.syn).value();
   const std::vector<cdouble> expected = expected_roots();
   ASSERT_EQ(r.roots.size(), 16u);
   EXPECT_EQ(r.system_size, 16);
@@ -80,9 +76,7 @@ TEST(Table9, EveryPrintedEigenvalueDigit) {
 
 TEST(Table9, ThePrintedEigenvector) {
   const Table9 t = run_segments_1_and_2();
-  deck::Origins origins;
-  diag::Sink sink;
-  const SynthesisResult r = synthesize(t.edited, t.syn, origins, sink);
+  const SynthesisResult r = synthesize(t.edited, t.syn).value();
   const Root& root = table9_vector_root(r);
   const auto expected = testing::pairs_to_complex(testing::tvs14_json()["table9"]["eigenvector"]);
   ASSERT_EQ(root.eigenvector.size(), expected.size());
@@ -98,11 +92,9 @@ TEST(Table9, ThePrintedEigenvector) {
 
 TEST(Table9, TheDisplacementRebuildMissesTheReport) {
   const Table9 t = run_segments_1_and_2();
-  deck::Origins origins;
-  diag::Sink sink;
   SynthesisOptions options;
   options.rebuild = SynthesisOptions::Rebuild::displacement;
-  const SynthesisResult r = synthesize(t.edited, t.syn, origins, sink, options);
+  const SynthesisResult r = synthesize(t.edited, t.syn, options).value();
   const Root& root = table9_vector_root(r);
   const auto expected = testing::pairs_to_complex(testing::tvs14_json()["table9"]["eigenvector"]);
   double worst = 0.0;
@@ -115,13 +107,11 @@ TEST(Table9, TheDisplacementRebuildMissesTheReport) {
 
 TEST(Table9, RealAndComplexFormsAgree) {
   const Table9 t = run_segments_1_and_2();
-  deck::Origins origins;
-  diag::Sink sink;
   SynthesisOptions real, complex;
   real.form = SynthesisOptions::Form::real_only;
   complex.form = SynthesisOptions::Form::complex_only;
-  const SynthesisResult rr = synthesize(t.edited, t.syn, origins, sink, real);
-  const SynthesisResult rc = synthesize(t.edited, t.syn, origins, sink, complex);
+  const SynthesisResult rr = synthesize(t.edited, t.syn, real).value();
+  const SynthesisResult rc = synthesize(t.edited, t.syn, complex).value();
   EXPECT_TRUE(rr.real_form);
   EXPECT_FALSE(rc.real_form);
   EXPECT_FALSE(rr.a_real.empty());

@@ -42,9 +42,9 @@ MatrixXd reduce(const MatrixXd& r, const std::vector<const deck::Matrix*>& block
 
 }  // namespace
 
-CoupledSystem couple_directly(const std::vector<ComponentData>& components, const deck::Segment3& s,
-                              const deck::Origins& origins, diag::Sink& sink) {
-  const Coupling cp = couple(components, s, origins, sink);
+CoupledSystem couple_directly(const std::vector<ComponentData>& components,
+                              const deck::Segment3& s) {
+  const Coupling cp = couple(components, s).value();
   const MatrixXd r = spatial_reduction(cp);
   std::vector<const deck::Matrix*> m, c, k;
   for (const auto& inst : cp.instances) {
@@ -168,9 +168,8 @@ std::vector<cdouble> system_roots(const deck::Matrix& mass, const deck::Matrix& 
 }
 
 std::vector<cdouble> direct_coupled_roots(const std::vector<ComponentData>& components,
-                                          const deck::Segment3& s, const deck::Origins& origins,
-                                          diag::Sink& sink, int* infinite) {
-  const CoupledSystem sys = couple_directly(components, s, origins, sink);
+                                          const deck::Segment3& s, int* infinite) {
+  const CoupledSystem sys = couple_directly(components, s);
   return system_roots(sys.mass, sys.damping, sys.stiffness, infinite);
 }
 

@@ -12,7 +12,6 @@
 
 #include "deck/matrix.hpp"
 #include "deck/model.hpp"
-#include "diag/diagnostic.hpp"
 #include "numeric/component_data.hpp"
 
 namespace dynalist::reference {
@@ -27,9 +26,10 @@ struct CoupledSystem {
   deck::Matrix reduction;
 };
 
-// Validates like segment 3 (PRENAM, G, IARANG) and eliminates q_d.
-CoupledSystem couple_directly(const std::vector<ComponentData>& components, const deck::Segment3& s,
-                              const deck::Origins& origins, diag::Sink& sink);
+// Couples like segment 3 (numeric::couple) and eliminates q_d; a faulty step is misuse here
+// (std::logic_error).
+CoupledSystem couple_directly(const std::vector<ComponentData>& components,
+                              const deck::Segment3& s);
 
 // L^T X L for a block-diagonal spatial matrix X given per instance (PRENAM order):
 // what couple_directly does to M, C and K.
@@ -43,7 +43,6 @@ std::vector<cdouble> system_roots(const deck::Matrix& mass, const deck::Matrix& 
 
 // couple_directly + system_roots.
 std::vector<cdouble> direct_coupled_roots(const std::vector<ComponentData>& components,
-                                          const deck::Segment3& s, const deck::Origins& origins,
-                                          diag::Sink& sink, int* infinite = nullptr);
+                                          const deck::Segment3& s, int* infinite = nullptr);
 
 }  // namespace dynalist::reference

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "deck/matrix.hpp"
+
 namespace dynalist::tape {
 namespace {
 

@@ -13,6 +13,7 @@
 #include <sstream>
 #include <string>
 
+#include "deck/matrix.hpp"
 #include "numeric/component_data.hpp"
 #include "tape/tape_file.hpp"
 

@@ -1,0 +1,1 @@
+dynalist_module(model)
