@@ -13,6 +13,7 @@
 #include "hunt/vehicle.hpp"
 #include "hunt/vehicle_file.hpp"
 #include "numeric/segments.hpp"
+#include "root_match.hpp"
 
 namespace dynalist::hunt {
 namespace {
@@ -34,21 +35,6 @@ std::vector<cdouble> direct_roots(const Vehicle& v, double speed) {
       numeric::compute_component_modes(build_truck(v, speed)).value(),
       numeric::compute_component_modes(build_body(v)).value()};
   return reference::direct_coupled_roots(file, build_synthesis(v));
-}
-
-double worst_match(const std::vector<cdouble>& a, const std::vector<cdouble>& b) {
-  std::vector<bool> used(b.size(), false);
-  double worst = 0.0;
-  for (cdouble x : a) {
-    std::size_t best = b.size();
-    double dist = 1e300;
-    for (std::size_t j = 0; j < b.size(); ++j)
-      if (!used[j] && std::abs(x - b[j]) < dist) dist = std::abs(x - b[j]), best = j;
-    if (best == b.size()) return 1e300;
-    used[best] = true;
-    worst = std::max(worst, dist / std::max(std::abs(x), 1.0));
-  }
-  return worst;
 }
 
 TEST(Maxwell, EachDamperWithABushingAddsAMasslessNode) {
@@ -78,8 +64,8 @@ TEST(Maxwell, TheSweepEqualsTheDirectlyCoupledSystemAtEverySpeed) {
     const auto direct = direct_roots(v, speed);
     ASSERT_EQ(roots.size(), direct.size());
     EXPECT_EQ(roots.size(), 2u * 2 + 2 * 16u);  // 2 * (independent non-free) + all modes
-    EXPECT_LT(worst_match(roots, direct), 1e-8);
-    EXPECT_LT(worst_match(direct, roots), 1e-8);
+    EXPECT_LT(reference::worst_match(roots, direct, 1.0), 1e-8);
+    EXPECT_LT(reference::worst_match(direct, roots, 1.0), 1e-8);
     // And as the sweep reads them: one member of each pair, real roots.
     const auto modes = model.solve(speed);
     for (const auto& m : modes) {
@@ -103,7 +89,7 @@ TEST(Maxwell, AStiffBushingApproachesTheRigidDamper) {
     std::sort(roots.begin(), roots.end(),
               [](cdouble a, cdouble b) { return std::abs(a) < std::abs(b); });
     ASSERT_EQ(roots.size(), rigid.size() + 2);
-    const double gap = worst_match(rigid, roots);
+    const double gap = reference::worst_match(rigid, roots, 1.0);
     EXPECT_LT(gap, previous) << k;
     previous = gap;
   }

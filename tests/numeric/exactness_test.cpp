@@ -9,48 +9,19 @@
 #include "numeric/segments.hpp"
 #include "numeric/synthesis.hpp"
 #include "random_system.hpp"
+#include "root_match.hpp"
+#include "synthesis_helpers.hpp"
 #include "tvs14.hpp"
 
 namespace dynalist::numeric {
 namespace {
 
-deck::Segment2 keep_all(const std::vector<ComponentData>& file) {
-  deck::Segment2 s;
-  for (const auto& c : file) {
-    s.nmode2.push_back(c.mode_count());
-    std::vector<int> modes(static_cast<std::size_t>(c.mode_count()));
-    std::iota(modes.begin(), modes.end(), 1);
-    s.modes.push_back(modes);
-  }
-  return s;
-}
-
-// Largest relative distance from each root of `a` to its nearest unused root of `b`.
-double worst_match(const std::vector<cdouble>& a, const std::vector<cdouble>& b) {
-  std::vector<bool> used(b.size(), false);
-  double worst = 0.0;
-  for (cdouble x : a) {
-    std::size_t best = b.size();
-    double dist = 1e300;
-    for (std::size_t j = 0; j < b.size(); ++j) {
-      if (!used[j] && std::abs(x - b[j]) < dist) dist = std::abs(x - b[j]), best = j;
-    }
-    if (best == b.size()) return 1e300;
-    used[best] = true;
-    worst = std::max(worst, dist / std::abs(x));
-  }
-  return worst;
-}
-
-std::vector<cdouble> lambdas(const SynthesisResult& r) {
-  std::vector<cdouble> out;
-  for (const auto& root : r.roots) out.push_back(root.lambda);
-  return out;
-}
+using reference::keep_modes;
+using reference::lambdas;
 
 void expect_exact(const std::vector<ComponentData>& file, const deck::Segment3& syn,
                   SynthesisOptions::Form form) {
-  const auto edited = edit_modes(file, keep_all(file)).value();
+  const auto edited = edit_modes(file, keep_modes(file)).value();
   SynthesisOptions options;
   options.form = form;
   const SynthesisResult r = synthesize(edited, syn, options).value();
@@ -58,8 +29,8 @@ void expect_exact(const std::vector<ComponentData>& file, const deck::Segment3& 
   const std::vector<cdouble> direct = reference::direct_coupled_roots(file, syn, &dropped);
   EXPECT_EQ(dropped, 0);
   ASSERT_EQ(r.roots.size(), direct.size());
-  EXPECT_LT(worst_match(lambdas(r), direct), 1e-9);
-  EXPECT_LT(worst_match(direct, lambdas(r)), 1e-9);
+  EXPECT_LT(reference::worst_match(lambdas(r), direct), 1e-9);
+  EXPECT_LT(reference::worst_match(direct, lambdas(r)), 1e-9);
   for (const auto& root : r.roots) EXPECT_LT(root.residual, 1e-10) << root.lambda;
 }
 
@@ -94,7 +65,7 @@ TEST(Exactness, TruncationChangesTheRootsButKeepsThemAccurate) {
   const auto direct = reference::direct_coupled_roots(file, testing::table7());
   EXPECT_EQ(direct.size(), 28u);
   EXPECT_EQ(r.roots.size(), 16u);
-  EXPECT_GT(worst_match(lambdas(r), direct), 1e-6);
+  EXPECT_GT(reference::worst_match(lambdas(r), direct), 1e-6);
 }
 
 }  // namespace

@@ -16,44 +16,14 @@
 #include "numeric/segments.hpp"
 #include "numeric/synthesis.hpp"
 #include "random_system.hpp"
+#include "root_match.hpp"
+#include "synthesis_helpers.hpp"
 
 namespace dynalist::numeric {
 namespace {
 
-deck::Segment2 keep_modes(const std::vector<ComponentData>& file, int drop = 0) {
-  deck::Segment2 s;
-  for (const auto& c : file) {
-    const int keep = std::max(0, c.mode_count() - drop);
-    s.nmode2.push_back(keep);
-    std::vector<int> modes(static_cast<std::size_t>(keep));
-    std::iota(modes.begin(), modes.end(), 1);
-    s.modes.push_back(modes);
-  }
-  return s;
-}
-
-// Largest relative distance from each root of `a` to its nearest unused root of `b`.
-double worst_match(const std::vector<cdouble>& a, const std::vector<cdouble>& b) {
-  std::vector<bool> used(b.size(), false);
-  double worst = 0.0;
-  for (cdouble x : a) {
-    std::size_t best = b.size();
-    double dist = 1e300;
-    for (std::size_t j = 0; j < b.size(); ++j) {
-      if (!used[j] && std::abs(x - b[j]) < dist) dist = std::abs(x - b[j]), best = j;
-    }
-    if (best == b.size()) return 1e300;
-    used[best] = true;
-    worst = std::max(worst, dist / std::max(std::abs(x), 1e-3));
-  }
-  return worst;
-}
-
-std::vector<cdouble> lambdas(const SynthesisResult& r) {
-  std::vector<cdouble> out;
-  for (const auto& root : r.roots) out.push_back(root.lambda);
-  return out;
-}
+using reference::keep_modes;
+using reference::lambdas;
 
 // Spatial coordinate i of a component loses its mass, and its damping too (row and column) or
 // keeps a damper of its own that clearly damps it (the random damping's diagonal may be near 0).
@@ -110,8 +80,8 @@ void expect_exact_synthesis(const Case& k, unsigned seed) {
     const SynthesisResult r = synthesize(edited, syn, options).value();
     ASSERT_EQ(r.roots.size(), direct.size());
     EXPECT_EQ(r.system_size - static_cast<int>(r.roots.size()), r.dropped_infinite);
-    EXPECT_LT(worst_match(lambdas(r), direct), 1e-7);
-    EXPECT_LT(worst_match(direct, lambdas(r)), 1e-7);
+    EXPECT_LT(reference::worst_match(lambdas(r), direct, 1e-3), 1e-7);
+    EXPECT_LT(reference::worst_match(direct, lambdas(r), 1e-3), 1e-7);
     for (const auto& root : r.roots) EXPECT_LT(root.residual, 1e-10) << root.lambda;
   }
 }
@@ -156,7 +126,7 @@ TEST(Massless, SegmentOneFindsEveryFiniteRootOfTheFreeCoordinates) {
 
     EXPECT_EQ(d.dropped_infinite, infinite);
     EXPECT_TRUE(d.massless.singular());
-    EXPECT_LT(worst_match(d.eigenvalues, direct), 1e-8);
+    EXPECT_LT(reference::worst_match(d.eigenvalues, direct, 1e-3), 1e-8);
     // Every mode is an eigenvector of the 1974 pencil: (lambda^2 M + lambda C + K) y = 0.
     for (int j = 0; j < d.mode_count(); ++j) {
       const cdouble l = d.eigenvalues[static_cast<std::size_t>(j)];
@@ -244,7 +214,7 @@ TEST(Massless, ASmallNodeMassApproachesTheMasslessRoots) {
     const auto r = roots(m);
     ASSERT_EQ(r.size(), 4u) << m;  // the node's own fast root, near -25 / m, comes back
     EXPECT_LT(r[3].real(), -0.5 * 25.0 / m);
-    const double gap = worst_match(massless, {r[0], r[1], r[2]});
+    const double gap = reference::worst_match(massless, {r[0], r[1], r[2]}, 1e-3);
     EXPECT_LT(gap, 0.5 * previous) << m;  // at least linear convergence in m
     previous = gap;
   }
@@ -272,7 +242,7 @@ TEST(Massless, FewerModesApproachTheFullSystemAsModesAreAdded) {
     options.form = SynthesisOptions::Form::complex_only;
     const auto r =
         synthesize(edit_modes(file, keep_modes(file, drop)).value(), syn, options).value();
-    const double gap = worst_match(low, lambdas(r));
+    const double gap = reference::worst_match(low, lambdas(r), 1e-3);
     EXPECT_LE(gap, previous * 1.01) << drop;
     previous = gap;
   }
