@@ -32,14 +32,21 @@ void compare_matrix(Comparer& c, const Matrix& a, const Matrix& r, const std::st
     if (r.present) c.missing(block);
     return;
   }
-  std::map<int, std::size_t> by_number;
-  for (std::size_t j = 0; j < r.rows.size(); ++j) by_number.emplace(r.rows[j].number, j);
+  // A row number may repeat in a damaged listing: the k-th row of a number matches the k-th.
+  std::map<int, std::vector<std::size_t>> by_number;
+  for (std::size_t j = 0; j < r.rows.size(); ++j) by_number[r.rows[j].number].push_back(j);
   std::vector<bool> used(r.rows.size(), false);
   std::size_t next = 0;
   for (const Row& row : a.rows) {
     std::optional<std::size_t> j;
-    if (auto it = by_number.find(row.number); it != by_number.end() && !used[it->second])
-      j = it->second;
+    if (auto it = by_number.find(row.number); it != by_number.end()) {
+      for (std::size_t candidate : it->second) {
+        if (!used[candidate]) {
+          j = candidate;
+          break;
+        }
+      }
+    }
     while (!j && next < r.rows.size()) {
       if (!used[next]) j = next;
       ++next;
@@ -92,10 +99,18 @@ int agreement(const ComponentBlock& a, const ComponentBlock& r, double rtol) {
     for (std::size_t k = 0; k < x.size() && k < y.size(); ++k)
       n += classify(x[k], y[k], rtol, nullptr) != Verdict::different;
   };
+  // The k-th row of a number against the k-th of that number (a damaged listing may repeat one).
   auto matrix = [&](const Matrix& x, const Matrix& y) {
-    for (const Row& row : x.rows)
-      for (const Row& other : y.rows)
-        if (other.number == row.number) many(row.values, other.values);
+    std::map<int, int> seen;
+    for (const Row& row : x.rows) {
+      int k = seen[row.number]++;
+      for (const Row& other : y.rows) {
+        if (other.number == row.number && k-- == 0) {
+          many(row.values, other.values);
+          break;
+        }
+      }
+    }
   };
   one(a.name, r.name);
   one(a.nj, r.nj);
@@ -133,10 +148,12 @@ void compare_components(Comparer& c, const Listing& archive, const Listing& reru
   std::vector<bool> used(rerun.components.size(), false);
   for (std::size_t k = 0; k < archive.components.size(); ++k) {
     const ComponentBlock& a = archive.components[k];
-    // The rerun component that most of its numbers agree with; on a tie, the first one
-    // left in order.
-    const std::optional<std::size_t> j = best_unused(
-        used, [&](std::size_t q) { return agreement(a, rerun.components[q], c.rtol()); });
+    // The rerun component that most of its numbers agree with; on a tie, the one at the same
+    // place in order (so that a damaged listing compared with itself pairs each block with
+    // itself), else the first one left.
+    const std::optional<std::size_t> j = best_unused(used, [&](std::size_t q) {
+      return 2 * agreement(a, rerun.components[q], c.rtol()) + (q == k ? 1 : 0);
+    });
     const ComponentBlock& r = j ? rerun.components[*j] : none;
     const std::string name = a.name        ? a.name->read_as
                              : j && r.name ? r.name->read_as

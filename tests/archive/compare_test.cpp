@@ -95,6 +95,18 @@ TEST(Compare, TheListingAgainstItself) {
   EXPECT_EQ(t.compared, (5 + 4 * 64 + 6) + (5 + 4 * 4) + (2 + 3 + 72 + 18) + 32 + 16 * (2 + 36));
 }
 
+// Found by fuzz_archive: a damaged listing that repeats component blocks and matrix rows
+// (component 2.00 twice, STIFF rows 3 and 4 again in a resumed block). Compared with itself,
+// each block and each repeated row must pair with itself: the k-th row of a number with the
+// k-th, a block with the one at its own place when the agreement ties.
+TEST(Compare, ADamagedListingWithRepeatedBlocksAgainstItself) {
+  const Listing l = read_listing(cached_repo_file("tests/data/archive/fuzz-repeated-blocks.lst"));
+  const BlockCounts t = compare(l, l, {}).total();
+  EXPECT_GT(t.compared, 400);
+  EXPECT_EQ(t.different, 0);
+  EXPECT_EQ(t.compared, t.identical);
+}
+
 // Each of a scan's harmless kinds of damage on its own: no difference, every number read.
 TEST(Compare, SimulatedScansOfTheListingReadAsIt) {
   const int all = against_rerun(tvs14()).total().compared;
