@@ -20,8 +20,8 @@ int run_deck_from_vehicle(const DeckFromVehicleOptions& o, std::ostream& err) {
       sink.error(cli, "--speed must be a positive speed in ft/s (the creep damping is 2f/V)");
     }
     const Vehicle v = read_vehicle_file(o.vehicle_path, sink);
-    if (!sink.has_errors() && !keep_error(o.keep, v).empty())
-      sink.error(cli, keep_error(o.keep, v));
+    if (const std::string e = keep_error(o.keep, v); !sink.has_errors() && !e.empty())
+      sink.error(cli, e);
     sink.throw_if_errors();
     io::write_file(o.out, json::run_to_deck(build_run(v, o.speed, o.keep, o.vehicle_path)));
     diag::print(err, sink.all());

@@ -189,8 +189,8 @@ int run_hunt(const HuntOptions& o, std::ostream& out, std::ostream& err) {
   try {
     const bool options_ok = check_options(o, sink);
     const Vehicle v = read_vehicle_file(o.vehicle_path, sink);
-    if (options_ok && !sink.has_errors() && !keep_error(o.keep, v).empty())
-      sink.error(command, keep_error(o.keep, v));
+    if (const std::string e = keep_error(o.keep, v); options_ok && !sink.has_errors() && !e.empty())
+      sink.error(command, e);
     sink.throw_if_errors();
     const VehicleModel model(v, o.keep);
     const SpeedGrid grid = make_speed_grid(o.speeds);

@@ -50,12 +50,6 @@ std::string phase_words(double phase, bool in_degrees) {
   return buf;
 }
 
-// The damper nodes per truck of a shape (vehicle.hpp: each truck's coordinates 9.. after its
-// 8): 18 entries without nodes, 18 + 2 k with k per truck.
-int nodes_per_truck(std::size_t entries) {
-  return entries >= 18 && (entries - 18) % 2 == 0 ? static_cast<int>((entries - 18) / 2) : -1;
-}
-
 // The shape without the massless damper nodes: what the labels read is how the masses move.
 std::vector<cdouble> without_damper_nodes(const std::vector<cdouble>& x) {
   const int k = nodes_per_truck(x.size());
@@ -149,6 +143,10 @@ double relative_gap(cdouble a, cdouble b) {
 }
 
 }  // namespace
+
+int nodes_per_truck(std::size_t entries) {
+  return entries >= 18 && (entries - 18) % 2 == 0 ? static_cast<int>((entries - 18) / 2) : -1;
+}
 
 std::string coordinate_label(int index, int nodes) {
   // With damper nodes each truck's nodes follow its 8 coordinates.

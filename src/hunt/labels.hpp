@@ -16,6 +16,9 @@ namespace dynalist::hunt {
 // shape; with `nodes` damper nodes per truck (vehicle.hpp) each truck's nodes follow its 8
 // coordinates ("front truck, damper node 1").
 std::string coordinate_label(int index, int nodes = 0);
+// The damper nodes per truck of a shape of `entries` coordinates (vehicle.hpp: each truck's
+// nodes after its 8 coordinates): 0 for 18 entries, k for 18 + 2 k, -1 for another size.
+int nodes_per_truck(std::size_t entries);
 
 // The labels of every mode, and which modes are one physical mode of the two trucks.
 struct ModeNames {

@@ -187,7 +187,7 @@ class JsonWriter : public RowWriter {
     j["real"] = c.lambda.real();
     j["imag"] = c.lambda.imag();
     j["shape"] = nlohmann::ordered_json::array();
-    const int nodes = c.shape.size() > 18 ? static_cast<int>((c.shape.size() - 18) / 2) : 0;
+    const int nodes = std::max(0, nodes_per_truck(c.shape.size()));
     for (std::size_t k = 0; k < c.shape.size(); ++k) {
       j["shape"].push_back({{"coordinate", coordinate_label(static_cast<int>(k), nodes)},
                             {"real", c.shape[k].real()},
